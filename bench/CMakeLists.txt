@@ -1,0 +1,12 @@
+# bench/: Google Benchmark programs, named bench_<area>, run by './magcal.sh bench'.
+file(GLOB MAGCAL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${MAGCAL_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE magcal_core benchmark::benchmark benchmark::benchmark_main)
+  if(TARGET magcal_device)
+    target_link_libraries(${name} PRIVATE magcal_device)
+  endif()
+  target_compile_definitions(${name} PRIVATE MAGCAL_TEST_DATA_DIR="${MAGCAL_TEST_DATA_DIR}")
+endforeach()

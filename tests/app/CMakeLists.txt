@@ -1,0 +1,10 @@
+# End-to-end tests of the command-line programs (they run build/bin/magcal and friends).
+magcal_add_gtests_in_folder(magcal_core)
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${app_tests})
+  get_filename_component(name ${source} NAME_WE)
+  add_dependencies(${name} magcal)
+  if(TARGET magcal-sim)
+    add_dependencies(${name} magcal-sim)
+  endif()
+endforeach()
