@@ -23,6 +23,10 @@ PACKAGES=(
   clang libclang-rt-14-dev    # libFuzzer targets for the protocol codecs
 )
 
+# ccache hits across clones of the repository (CI builds a fresh clone in another folder).
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$ROOT}
+export CCACHE_NOHASHDIR=1
+
 log() { printf '[magcal] %s\n' "$*" >&2; }
 
 need_root() {
@@ -63,7 +67,7 @@ cmd_fuzz_build() {
 cmd_test() {
   cmd_setup
   cmd_build
-  if grep -q MAGCAL_BUILD_FUZZ "$ROOT/device/CMakeLists.txt" 2>/dev/null; then
+  if [ -f "$ROOT/device/fuzz/CMakeLists.txt" ]; then
     cmd_fuzz_build
     export MAGCAL_FUZZ_DIR="$BUILD_DIR-fuzz/bin"
   fi
