@@ -61,3 +61,5 @@ if(MAGCAL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   magcal_add_layer(bench)
 endif()
+
+add_subdirectory(packaging)

@@ -1,0 +1,21 @@
+# Install rules and a Debian package (cpack -G DEB). Programs are installed when they are built.
+include(GNUInstallDirs)
+foreach(program magcal magcal-sim magcal-workstation)
+  if(TARGET ${program})
+    install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/wmm DESTINATION ${CMAKE_INSTALL_DATADIR}/magcal)
+if(TARGET magcal-workstation)
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/magcal-workstation.desktop
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+endif()
+
+set(CPACK_PACKAGE_NAME magcal-workstation)
+set(CPACK_PACKAGE_VENDOR "MagCal Workstation developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Magnetometer calibration and heading correction for micro-AHRS units")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "MagCal Workstation developers")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)
