@@ -1,0 +1,97 @@
+#pragma once
+// Fitting a magnetometer calibration: calibrated = W (raw - b) on a sphere of radius R.
+// fitCalibration() runs the chosen model (or picks one by cross-validation), refines it by a
+// geometric maximum-likelihood fit, and returns the calibration with its uncertainty, quality
+// figures and a verdict with reasons. Throws magcal::InputError for unusable input (too few
+// samples, NaN/inf, all identical or collinear) and std::runtime_error("cancelled") when
+// options.cancelled() returns true.
+#include <Eigen/Core>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/calibration/calibration.h"
+#include "core/calibration/coverage.h"
+
+namespace magcal {
+
+enum class FitModel { Sphere, Diagonal, Full, Auto };  // "sphere", "diag", "full", "auto"
+
+std::string toString(FitModel model);
+/// Accepts "sphere", "diag" (or "diagonal"), "full", "auto"; throws std::invalid_argument
+/// otherwise.
+FitModel fitModelFromString(const std::string& text);
+
+struct FitOptions {
+  FitModel model = FitModel::Auto;
+  bool robust = false;                          ///< Huber IRLS against transients and outliers
+  std::optional<double> expectedFieldStrength;  ///< |B| from the world magnetic model, input units
+  std::optional<double> expectedDipDeg;         ///< inclination from WMM (used with accelerometer)
+  std::vector<Eigen::Vector3d> accelerometer;  ///< optional, one per sample, for the dip constraint
+  unsigned seed = 1;                           ///< cross-validation folds
+  std::function<bool()> cancelled;             ///< optional, polled in long loops
+  std::string unit = "uT";  ///< unit of the samples ("uT", "mG", "G", "counts", ...)
+};
+
+/// 1-sigma uncertainties from the fit covariance.
+struct ParameterUncertainty {
+  Eigen::Vector3d hardIron = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d softIron = Eigen::Matrix3d::Zero();  ///< per element of the symmetric W
+  double fieldStrength = 0.0;
+  Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
+  ///< of (b, W11, W22, W33, W12, W13, W23) as far as the model has them; unused rows zero
+};
+
+/// The paper's instrument-only model K = C_k C_d (upper triangular) from the same ellipsoid.
+struct PhysicalParameters {
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< kx, ky, kz (relative, overall scale pinned)
+  double alphaDeg = 0.0, betaDeg = 0.0, gammaDeg = 0.0;  ///< non-orthogonality
+  Eigen::Matrix3d upperTriangular =
+      Eigen::Matrix3d::Identity();  ///< correction U: calibrated = U (raw - b)
+  Eigen::Matrix3d rotationToSymmetric = Eigen::Matrix3d::Identity();  ///< Q with U = Q W
+  Eigen::Vector3d scaleSigma = Eigen::Vector3d::Zero();
+  double alphaSigmaDeg = 0.0, betaSigmaDeg = 0.0, gammaSigmaDeg = 0.0;
+};
+
+struct Verdict {
+  bool pass = false;
+  std::vector<std::string> reasons;   ///< why it failed (empty when pass)
+  std::vector<std::string> warnings;  ///< things to know even when it passes
+};
+
+struct ModelCandidate {
+  FitModel model = FitModel::Sphere;
+  double heldOutRms = 0.0;  ///< cross-validated residual, input units
+  double trainRms = 0.0;
+  bool chosen = false;
+  std::string note;
+};
+
+struct FitResult {
+  Calibration calibration;
+  FitModel model = FitModel::Sphere;   ///< the model chosen
+  double residualRms = 0.0;            ///< | |W(m-b)| - R | RMS, input units, overall scale pinned
+  double residualRmsPercent = 0.0;     ///< of R
+  double magnitudeSpreadBefore = 0.0;  ///< std(|m|) raw
+  double magnitudeSpreadAfter = 0.0;   ///< std(|W(m-b)|)
+  ParameterUncertainty uncertainty;
+  PhysicalParameters physical;
+  double predictedHeadingErrorDeg = 0.0;  ///< 1-sigma heading error the covariance predicts
+  CoverageReport coverage;
+  std::vector<ModelCandidate> candidates;
+  Verdict verdict;
+  int iterations = 0;
+  std::string terminationReason;
+  std::size_t sampleCount = 0;
+  std::size_t outliersDownweighted = 0;  ///< robust fit: samples with weight < 0.5
+
+  /// Readable multi-line summary (CLI, GUI and PDF print the same text).
+  [[nodiscard]] std::string report() const;
+};
+
+FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples,
+                         const FitOptions& options = {});
+
+}  // namespace magcal
