@@ -1,8 +1,8 @@
 #pragma once
-// NOTE for the io/CLI engineer: declarations written by the calibration engineer (fit.h needs
-// CoverageReport) exactly as agreed; implement them in coverage.cpp and extend as you see fit.
-// Coverage of the sphere the way MotionCal defines it: 100 equal-area regions (1 polar cap, 15
-// temperate, 34 tropical per hemisphere), gaps, variance, wobble and fit error in percent.
+// Sphere coverage of calibrated samples, computed the way MotionCal does (quality.c): the unit
+// sphere is cut into 100 equal-area regions (per hemisphere 1 polar cap, 15 temperate, 34
+// tropical), and gaps / variance / wobble / fit error are MotionCal's four quality figures, so
+// users can compare.
 #include <Eigen/Core>
 #include <array>
 #include <vector>
@@ -10,18 +10,18 @@
 namespace magcal {
 
 struct CoverageReport {
-  std::array<int, 100> regionCounts{};  ///< samples per region
-  double fraction = 0.0;                ///< share of the 100 regions hit, 0..1
-  double gapsPercent = 100.0;
-  double variancePercent = 0.0;
-  double wobblePercent = 0.0;
-  double fitErrorPercent = 0.0;
+  std::array<int, 100> regionCounts;  ///< samples per equal-area region
+  double fraction;                    ///< regions with at least one sample / 100
+  double gapsPercent;      ///< MotionCal "gaps": empty region 1.0, one sample 0.2, two 0.01
+  double variancePercent;  ///< std. deviation of |m| as % of fieldStrength
+  double wobblePercent;  ///< distance of the samples' centroid from the origin, % of fieldStrength
+  double fitErrorPercent;  ///< MotionCal's combined "fit error" figure
 };
 
-/// Region 0..99 of a (not necessarily unit) direction.
+/// Region index 0..99 of a direction (need not be unit length; the zero vector maps to region 0).
 int coverageRegion(const Eigen::Vector3d& direction);
 
-/// Coverage of calibrated samples that should lie on a sphere of radius fieldStrength.
+/// Coverage of samples that are already calibrated (centred on the origin, radius ~ fieldStrength).
 CoverageReport computeCoverage(const std::vector<Eigen::Vector3d>& calibrated,
                                double fieldStrength);
 
