@@ -1,0 +1,158 @@
+#include "core/heading/attitude_ekf.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/heading/angles.h"
+
+namespace magcal::heading {
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+Eigen::Quaterniond rotationVector(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (angle < 1e-12)
+    return Eigen::Quaterniond(1, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+}  // namespace
+
+AttitudeEkf::AttitudeEkf(EkfOptions options) : opt_(std::move(options)) {}
+
+void AttitudeEkf::initialize(const Eigen::Quaterniond& frdToNed) {
+  q_ = frdToNed.normalized();
+  bias_.setZero();
+  p_.setZero();
+  p_.diagonal() << 0.05 * 0.05, 0.05 * 0.05, 0.3 * 0.3,
+      Eigen::Vector3d::Constant(opt_.initialBiasSigma * opt_.initialBiasSigma);
+  initialized_ = true;
+}
+
+void AttitudeEkf::initialize(const Eigen::Vector3d& acc, const Eigen::Vector3d& mag) {
+  const Tilt t = tiltFromAccelerometer(acc);
+  const double yaw = magneticHeadingDeg(mag, t) * kRadPerDeg;
+  initialize(fromEuler(yaw, t.pitchRad, t.rollRad));
+}
+
+double AttitudeEkf::headingDeg() const { return heading::headingDeg(q_); }
+
+Tilt AttitudeEkf::tilt() const { return tiltOf(q_); }
+
+void AttitudeEkf::applyCorrection(const Eigen::Matrix<double, 6, 1>& dx) {
+  q_ = (rotationVector(dx.head<3>()) * q_).normalized();  // world-frame (left) error
+  bias_ += dx.tail<3>();
+}
+
+bool AttitudeEkf::magAcceptable(const Eigen::Vector3d& mag) {
+  const double norm = mag.norm();
+  if (norm <= 0) return false;
+  const Eigen::Vector3d world = q_ * mag;
+  const double dip = std::asin(std::clamp(world.z() / norm, -1.0, 1.0)) * kDegPerRad;
+  if (!opt_.expectedField || !opt_.expectedDipDeg) {
+    // Learn the undisturbed field at the start; until then every sample is used.
+    fieldSum_ += norm;
+    dipSum_ += dip;
+    if (++learned_ >= opt_.learnSamples) {
+      if (!opt_.expectedField) opt_.expectedField = fieldSum_ / learned_;
+      if (!opt_.expectedDipDeg) opt_.expectedDipDeg = dipSum_ / learned_;
+    }
+    return true;
+  }
+  return std::abs(norm - *opt_.expectedField) <= opt_.fieldTolerance * *opt_.expectedField &&
+         std::abs(dip - *opt_.expectedDipDeg) <= opt_.dipToleranceDeg;
+}
+
+EkfStep AttitudeEkf::update(double dt, const Eigen::Vector3d& gyr, const Eigen::Vector3d& acc,
+                            const std::optional<Eigen::Vector3d>& mag) {
+  EkfStep step;
+  if (!initialized_) {
+    if (mag)
+      initialize(acc, *mag);
+    else
+      initialize(acc, Eigen::Vector3d::UnitX());
+  }
+  if (dt > 0) {
+    const Eigen::Matrix3d r = q_.toRotationMatrix();
+    q_ = (q_ * rotationVector((gyr - bias_) * dt)).normalized();
+    Eigen::Matrix<double, 6, 6> f = Eigen::Matrix<double, 6, 6>::Identity();
+    f.block<3, 3>(0, 3) = -r * dt;
+    p_ = f * p_ * f.transpose();
+    p_.diagonal().head<3>().array() += opt_.gyroNoise * opt_.gyroNoise * dt;
+    p_.diagonal().tail<3>().array() += opt_.gyroBiasWalk * opt_.gyroBiasWalk * dt;
+  }
+
+  // Accelerometer: direction of specific force; it carries no information about heading.
+  const double an = acc.norm();
+  if (an > 0 && std::abs(an - opt_.gravity) <= opt_.accRejection) {
+    const Eigen::Matrix3d rt = q_.toRotationMatrix().transpose();
+    const Eigen::Vector3d fw(0, 0, -1);
+    const Eigen::Vector3d predicted = rt * fw;
+    Eigen::Matrix<double, 3, 6> h = Eigen::Matrix<double, 3, 6>::Zero();
+    h.block<3, 3>(0, 0) = rt * skew(fw);
+    const double s2 = std::pow(opt_.accNoise / opt_.gravity, 2);
+    const Eigen::Matrix3d s = h * p_ * h.transpose() + s2 * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix<double, 6, 3> k = p_ * h.transpose() * s.inverse();
+    applyCorrection(k * (acc / an - predicted));
+    p_ = (Eigen::Matrix<double, 6, 6>::Identity() - k * h) * p_;
+    step.accUsed = true;
+  }
+
+  // Field: a heading measurement with the filter's own tilt, so the field never tilts the estimate.
+  if (mag) {
+    if (magAcceptable(*mag)) {
+      const double measured = magneticHeadingDeg(*mag, tiltOf(q_));
+      const double innovation = wrap180(measured - headingDeg()) * kRadPerDeg;
+      Eigen::Matrix<double, 1, 6> h = Eigen::Matrix<double, 1, 6>::Zero();
+      h(0, 2) = 1.0;  // a rotation about world down adds to the heading one to one
+      const double r = std::pow(opt_.magHeadingNoiseDeg * kRadPerDeg, 2);
+      const double s = (h * p_ * h.transpose())(0, 0) + r;
+      const Eigen::Matrix<double, 6, 1> k = p_ * h.transpose() / s;
+      applyCorrection(k * innovation);
+      p_ = (Eigen::Matrix<double, 6, 6>::Identity() - k * h) * p_;
+      step.magUsed = true;
+    } else {
+      step.magRejected = true;
+    }
+  }
+  p_ = 0.5 * (p_ + p_.transpose()).eval();
+  return step;
+}
+
+EkfTrack runEkf(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                const std::vector<Eigen::Vector3d>& acc, const std::vector<Eigen::Vector3d>& mag,
+                const EkfOptions& options, int initSamples) {
+  EkfTrack track;
+  const std::size_t n = t.size();
+  if (n == 0) return track;
+  const bool haveMag = mag.size() == n;
+  const std::size_t m = std::min<std::size_t>(std::max(initSamples, 1), n);
+  Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::UnitX();
+  for (std::size_t i = 0; i < m; ++i) a0 += acc[i] / double(m);
+  if (haveMag) {
+    m0.setZero();
+    for (std::size_t i = 0; i < m; ++i) m0 += mag[i] / double(m);
+  }
+  AttitudeEkf ekf(options);
+  ekf.initialize(a0, m0);
+  track.attitude.reserve(n);
+  track.headingDeg.reserve(n);
+  track.tilt.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dt = i == 0 ? 0.0 : t[i] - t[i - 1];
+    const EkfStep s = ekf.update(dt, gyr[i], acc[i],
+                                 haveMag ? std::optional<Eigen::Vector3d>(mag[i]) : std::nullopt);
+    track.magRejected += s.magRejected ? 1 : 0;
+    track.attitude.push_back(ekf.attitude());
+    track.headingDeg.push_back(ekf.headingDeg());
+    track.tilt.push_back(ekf.tilt());
+  }
+  return track;
+}
+
+}  // namespace magcal::heading
