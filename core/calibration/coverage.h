@@ -13,9 +13,9 @@ struct CoverageReport {
   std::array<int, 100> regionCounts;  ///< samples per equal-area region
   double fraction;                    ///< regions with at least one sample / 100
   double gapsPercent;      ///< MotionCal "gaps": empty region 1.0, one sample 0.2, two 0.01
-  double variancePercent;  ///< std. deviation of |m| as % of fieldStrength
-  double wobblePercent;  ///< distance of the samples' centroid from the origin, % of fieldStrength
-  double fitErrorPercent;  ///< MotionCal's combined "fit error" figure
+  double variancePercent;  ///< std(|m|) / mean(|m|), percent
+  double wobblePercent;    ///< mean offset of region centroids from ideal centres, % of mean |m|
+  double fitErrorPercent;  ///< RMS(|m|^2 - R^2) / (2 R^2), percent, as MotionCal's solvers
 };
 
 /// Region index 0..99 of a direction (need not be unit length; the zero vector maps to region 0).
