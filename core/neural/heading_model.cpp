@@ -1,0 +1,170 @@
+#include "core/neural/heading_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/heading/angles.h"
+
+namespace magcal::neural {
+namespace {
+using heading::kDegPerRad;
+using heading::kRadPerDeg;
+}  // namespace
+
+std::vector<std::string> HeadingModel::inputNames() const {
+  std::vector<std::string> names{"sin_heading", "cos_heading"};
+  if (useTilt_) names.insert(names.end(), {"roll", "pitch"});
+  if (useField_) names.insert(names.end(), {"field_x", "field_y", "field_z"});
+  return names;
+}
+
+Eigen::VectorXd HeadingModel::features(const HeadingInput& in) const {
+  Eigen::VectorXd f(inputNames().size());
+  const double h = in.magneticHeadingDeg * kRadPerDeg;
+  int k = 0;
+  f[k++] = std::sin(h);
+  f[k++] = std::cos(h);
+  if (useTilt_) f[k++] = in.rollRad, f[k++] = in.pitchRad;
+  if (useField_) f.segment<3>(k) = in.field, k += 3;
+  if (mean_.size() == f.size()) f = (f - mean_).cwiseQuotient(std_);
+  return f;
+}
+
+Eigen::MatrixXd HeadingModel::featureMatrix(const std::vector<HeadingInput>& in) const {
+  Eigen::MatrixXd x(long(inputNames().size()), long(in.size()));
+  for (std::size_t i = 0; i < in.size(); ++i) x.col(long(i)) = features(in[i]);
+  return x;
+}
+
+Eigen::MatrixXd HeadingModel::targets(const std::vector<double>& deg) const {
+  if (output_ == CorrectionOutput::kAngle) {
+    Eigen::MatrixXd t(1, long(deg.size()));
+    for (std::size_t i = 0; i < deg.size(); ++i) t(0, long(i)) = deg[i] / outputScale_;
+    return t;
+  }
+  Eigen::MatrixXd t(2, long(deg.size()));
+  for (std::size_t i = 0; i < deg.size(); ++i)
+    t(0, long(i)) = std::sin(deg[i] * kRadPerDeg), t(1, long(i)) = std::cos(deg[i] * kRadPerDeg);
+  return t;
+}
+
+HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
+                                 const std::vector<double>& targetDeg,
+                                 const std::vector<HeadingInput>& valIn,
+                                 const std::vector<double>& valTargetDeg,
+                                 const HeadingModelOptions& options, TrainReport* report) {
+  if (in.empty() || in.size() != targetDeg.size())
+    throw std::invalid_argument("heading model: no training samples or target count mismatch");
+  HeadingModel m;
+  m.useTilt_ = options.useTilt;
+  m.useField_ = options.useField;
+  m.output_ = options.output;
+  // Standardise with training statistics; sin/cos stay as they are (already unit scale).
+  const Eigen::MatrixXd raw = m.featureMatrix(in);
+  m.mean_ = raw.rowwise().mean();
+  m.std_ = ((raw.colwise() - m.mean_).array().square().rowwise().mean()).sqrt();
+  m.mean_.head<2>().setZero();
+  m.std_.head<2>().setOnes();
+  for (long i = 0; i < m.std_.size(); ++i)
+    if (!(m.std_[i] > 1e-9)) m.std_[i] = 1.0;
+  double var = 0;
+  for (double d : targetDeg) var += d * d;
+  m.outputScale_ = std::max(std::sqrt(var / double(targetDeg.size())), 1e-3);
+
+  std::vector<int> sizes{int(m.inputNames().size())};
+  sizes.insert(sizes.end(), options.hidden.begin(), options.hidden.end());
+  sizes.push_back(m.output_ == CorrectionOutput::kAngle ? 1 : 2);
+  std::vector<Activation> acts(options.hidden.size(), options.hiddenActivation);
+  acts.push_back(Activation::kLinear);
+  m.net_ = Mlp(sizes, acts, options.seed);
+  const TrainReport r =
+      neural::train(m.net_, m.featureMatrix(in), m.targets(targetDeg), m.featureMatrix(valIn),
+                    m.targets(valTargetDeg), options.training);
+  if (report) *report = r;
+  return m;
+}
+
+double HeadingModel::correctionDeg(const HeadingInput& in) const {
+  return correctionDeg(std::vector<HeadingInput>{in}).front();
+}
+
+std::vector<double> HeadingModel::correctionDeg(const std::vector<HeadingInput>& in) const {
+  if (empty()) throw std::logic_error("heading model used before training or loading");
+  const Eigen::MatrixXd y = net_.forward(featureMatrix(in));
+  std::vector<double> out(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i)
+    out[i] = output_ == CorrectionOutput::kAngle
+                 ? y(0, long(i)) * outputScale_
+                 : std::atan2(y(0, long(i)), y(1, long(i))) * kDegPerRad;
+  return out;
+}
+
+nlohmann::json HeadingModel::toJson() const {
+  nlohmann::json j;
+  j["type"] = "bp_mlp_heading_correction";
+  j["inputs"] = inputNames();
+  j["input_mean"] = std::vector<double>(mean_.data(), mean_.data() + mean_.size());
+  j["input_std"] = std::vector<double>(std_.data(), std_.data() + std_.size());
+  j["output"] = output_ == CorrectionOutput::kAngle ? "correction_deg" : "correction_sin_cos";
+  j["output_scale_deg"] = outputScale_;
+  j["network"] = net_.toJson();
+  j["corrected_heading"] = "wrap360(magnetic_heading + correction)";
+  return j;
+}
+
+HeadingModel HeadingModel::fromJson(const nlohmann::json& j) {
+  for (const char* key : {"inputs", "input_mean", "input_std", "output", "network"})
+    if (!j.contains(key))
+      throw std::invalid_argument(std::string("heading model: missing '") + key + "'");
+  HeadingModel m;
+  const auto names = j.at("inputs").get<std::vector<std::string>>();
+  auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  m.useTilt_ = has("roll");
+  m.useField_ = has("field_x");
+  if (m.inputNames() != names) throw std::invalid_argument("heading model: unsupported input list");
+  const std::string out = j.at("output").get<std::string>();
+  if (out == "correction_deg")
+    m.output_ = CorrectionOutput::kAngle;
+  else if (out == "correction_sin_cos")
+    m.output_ = CorrectionOutput::kSinCos;
+  else
+    throw std::invalid_argument("heading model: unknown output '" + out + "'");
+  const auto mean = j.at("input_mean").get<std::vector<double>>();
+  const auto sd = j.at("input_std").get<std::vector<double>>();
+  if (mean.size() != names.size() || sd.size() != names.size())
+    throw std::invalid_argument("heading model: input_mean/input_std do not match the inputs");
+  m.mean_ = Eigen::Map<const Eigen::VectorXd>(mean.data(), long(mean.size()));
+  m.std_ = Eigen::Map<const Eigen::VectorXd>(sd.data(), long(sd.size()));
+  m.outputScale_ = j.value("output_scale_deg", 1.0);
+  m.net_ = Mlp::fromJson(j.at("network"));
+  if (m.net_.inputs() != int(names.size()) ||
+      m.net_.outputs() != (m.output_ == CorrectionOutput::kAngle ? 1 : 2))
+    throw std::invalid_argument("heading model: network size does not match inputs/output");
+  return m;
+}
+
+DeviceArray HeadingModel::toDeviceArray() const {
+  DeviceArray d;
+  const long n = mean_.size();
+  for (long i = 0; i < n; ++i) d.values.push_back(float(mean_[i]));
+  for (long i = 0; i < n; ++i) d.values.push_back(float(std_[i]));
+  d.values.push_back(float(outputScale_));
+  const Eigen::VectorXd& p = net_.parameters();
+  for (long i = 0; i < p.size(); ++i) d.values.push_back(float(p[i]));
+  nlohmann::json net = net_.toJson();
+  net.erase("parameters");
+  d.layout = {
+      {"dtype", "float32"},
+      {"count", d.values.size()},
+      {"inputs", inputNames()},
+      {"input_mean", {{"offset", 0}, {"count", n}}},
+      {"input_std", {{"offset", n}, {"count", n}}},
+      {"output_scale_deg", {{"offset", 2 * n}, {"count", 1}}},
+      {"network", {{"offset", 2 * n + 1}, {"count", p.size()}, {"shape", net}}},
+      {"output", output_ == CorrectionOutput::kAngle ? "correction_deg" : "correction_sin_cos"},
+      {"feature", "(raw - input_mean) / input_std; raw = sin h, cos h, roll, pitch (rad), field"}};
+  return d;
+}
+
+}  // namespace magcal::neural

@@ -1,0 +1,80 @@
+#pragma once
+// The neural heading corrector: a BP network that maps the magnetic heading (with, optionally, the
+// tilt and the calibrated field) to the correction that brings it onto the reference heading.
+// Heading is circular, so it enters as (sin, cos) and the correction leaves as a small angle (or as
+// the sin/cos of it): 359 deg and 1 deg are neighbours for the network too. Inputs are standardised
+// with statistics stored in the model, so a saved model is self-contained.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/neural/mlp.h"
+#include "core/neural/trainer.h"
+
+namespace magcal::neural {
+
+/// What the network sees of one sample.
+struct HeadingInput {
+  double magneticHeadingDeg = 0;  ///< tilt-compensated heading of the calibrated field
+  double rollRad = 0;             ///< from the attitude filter
+  double pitchRad = 0;
+  Eigen::Vector3d field = Eigen::Vector3d::Zero();  ///< calibrated field, body FRD
+};
+
+enum class CorrectionOutput { kAngle, kSinCos };
+
+struct HeadingModelOptions {
+  std::vector<int> hidden{10};
+  Activation hiddenActivation = Activation::kTanh;
+  bool useTilt = true;
+  bool useField = false;
+  CorrectionOutput output = CorrectionOutput::kAngle;
+  std::uint64_t seed = 1;  ///< initial weights
+  TrainOptions training;
+};
+
+/// A float array for a device, with the layout that says how to read it.
+struct DeviceArray {
+  std::vector<float> values;
+  nlohmann::json layout;
+};
+
+class HeadingModel {
+ public:
+  HeadingModel() = default;
+
+  /// Trains on samples and their target corrections (deg, reference minus magnetic heading,
+  /// wrapped); validation data drives early stopping. Throws std::invalid_argument on empty data.
+  static HeadingModel train(const std::vector<HeadingInput>& in,
+                            const std::vector<double>& targetDeg,
+                            const std::vector<HeadingInput>& valIn,
+                            const std::vector<double>& valTargetDeg,
+                            const HeadingModelOptions& options, TrainReport* report = nullptr);
+
+  [[nodiscard]] bool empty() const { return net_.parameterCount() == 0; }
+  [[nodiscard]] double correctionDeg(const HeadingInput& in) const;
+  [[nodiscard]] std::vector<double> correctionDeg(const std::vector<HeadingInput>& in) const;
+  [[nodiscard]] const Mlp& network() const { return net_; }
+  [[nodiscard]] std::vector<std::string> inputNames() const;
+
+  [[nodiscard]] nlohmann::json toJson() const;
+  /// Throws std::invalid_argument naming what is missing or inconsistent.
+  [[nodiscard]] static HeadingModel fromJson(const nlohmann::json& j);
+  /// Layout: input_mean[n], input_std[n], output_scale, then the network parameters in Mlp order.
+  [[nodiscard]] DeviceArray toDeviceArray() const;
+
+ private:
+  [[nodiscard]] Eigen::VectorXd features(const HeadingInput& in) const;
+  [[nodiscard]] Eigen::MatrixXd featureMatrix(const std::vector<HeadingInput>& in) const;
+  [[nodiscard]] Eigen::MatrixXd targets(const std::vector<double>& deg) const;
+
+  bool useTilt_ = true;
+  bool useField_ = false;
+  CorrectionOutput output_ = CorrectionOutput::kAngle;
+  Eigen::VectorXd mean_, std_;  ///< standardisation of the raw features
+  double outputScale_ = 1.0;    ///< deg per network output unit (angle output)
+  Mlp net_;
+};
+
+}  // namespace magcal::neural
