@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -66,6 +67,18 @@ class Decoder {
   void emitMessage(Message&& message);
   /// Tracks a device counter that wraps at `modulus` and counts gaps (not repeats or restarts).
   void noteCounter(std::uint64_t counter, std::uint64_t modulus);
+  /// Bytes thrown away while looking for a frame start; one resync per run of skipped bytes.
+  void noteSkipped(std::size_t n) {
+    if (n == 0) return;
+    if (!skipping_) ++stats_.resyncs;
+    skipping_ = true;
+    stats_.skippedBytes += n;
+  }
+  /// A valid frame ends a run of skipped bytes.
+  void noteFrame() {
+    ++stats_.frames;
+    skipping_ = false;
+  }
   DecoderStats stats_;
 
  private:
@@ -73,6 +86,7 @@ class Decoder {
   MessageHandler messageHandler_;
   std::vector<Sample> samples_;
   std::vector<Message> messages_;
+  bool skipping_ = false;
   bool haveCounter_ = false;
   std::uint64_t lastCounter_ = 0;
 };
