@@ -1,0 +1,100 @@
+#include "core/evaluation/heading_data.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/input_error.h"
+#include "core/heading/angles.h"
+#include "core/heading/frames.h"
+
+namespace magcal::evaluation {
+namespace {
+
+using heading::kDegPerRad;
+
+// Tilt without a gyro: accelerometer averaged over one second, the best a 6-DoF-less unit can do.
+std::vector<heading::Tilt> accelerometerTilt(const std::vector<double>& t,
+                                             const std::vector<Eigen::Vector3d>& acc) {
+  std::vector<heading::Tilt> out(t.size());
+  std::size_t lo = 0, hi = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    while (hi < t.size() && t[hi] <= t[i] + 0.5) sum += acc[hi++];
+    while (t[lo] < t[i] - 0.5) sum -= acc[lo++];
+    out[i] = heading::tiltFromAccelerometer(sum / double(hi - lo));
+  }
+  return out;
+}
+
+}  // namespace
+
+HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& cal,
+                               const HeadingDataOptions& o) {
+  const std::size_t n = rec.t.size();
+  if (n < 20 || rec.mag.size() != n || rec.acc.size() != n)
+    throw InputError(rec.source, 0, "needs at least 20 AHRS samples with field and accelerometer");
+  const bool haveGyro = rec.gyr.size() == n;
+  std::vector<double> tRef, ref;
+  for (std::size_t i = 0; i < rec.tRef.size() && i < rec.refHeadingDeg.size(); ++i)
+    if (std::isfinite(rec.refHeadingDeg[i]) && std::isfinite(rec.tRef[i]))
+      tRef.push_back(rec.tRef[i]), ref.push_back(rec.refHeadingDeg[i]);
+  if (ref.size() < 2)
+    throw InputError(rec.source, 0, "reference column '" + rec.referenceName + "' has no values");
+  double spread = 0;
+  for (double r : ref) spread = std::max(spread, std::abs(heading::wrap180(r - ref.front())));
+  if (spread < 1e-6)
+    throw InputError(rec.source, 0,
+                     "reference column '" + rec.referenceName + "' is constant (" +
+                         std::to_string(ref.front()) + " deg): nothing to align or train on");
+  if (tRef.back() < rec.t.front() || tRef.front() > rec.t.back())
+    throw InputError(
+        rec.source, 0,
+        "reference column '" + rec.referenceName + "' (t " + std::to_string(tRef.front()) + ".." +
+            std::to_string(tRef.back()) + " s) never overlaps the AHRS time range (" +
+            std::to_string(rec.t.front()) + ".." + std::to_string(rec.t.back()) + " s)");
+
+  HeadingData d;
+  d.t = rec.t;
+  std::vector<Eigen::Vector3d> field(n);
+  for (std::size_t i = 0; i < n; ++i) field[i] = cal.apply(rec.mag[i]);
+
+  std::vector<heading::Tilt> tilt;
+  std::vector<double> ahrsRate;
+  if (haveGyro) {
+    const heading::EkfTrack track = heading::runEkf(rec.t, rec.gyr, rec.acc, field, o.ekf);
+    tilt = track.tilt;
+    d.filterHeadingDeg = track.headingDeg;
+    ahrsRate.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      ahrsRate[i] = (track.attitude[i] * rec.gyr[i]).z() * kDegPerRad;  // about world down
+  } else {
+    tilt = accelerometerTilt(rec.t, rec.acc);
+  }
+  d.magneticHeadingDeg.resize(n);
+  d.inputs.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    d.magneticHeadingDeg[i] =
+        heading::wrap360(heading::magneticHeadingDeg(field[i], tilt[i]) + o.declinationDeg);
+    d.inputs[i] = {d.magneticHeadingDeg[i], tilt[i].rollRad, tilt[i].pitchRad, field[i]};
+  }
+  if (!haveGyro) ahrsRate = heading::headingRateDegS(rec.t, d.magneticHeadingDeg);
+
+  if (o.alignTime) {
+    d.alignment = heading::estimateOffset(rec.t, ahrsRate, tRef,
+                                          heading::headingRateDegS(tRef, ref), o.alignment);
+    if (!d.alignment.valid) d.alignment.offsetS = 0.0;
+  } else {
+    d.alignment.offsetS = o.fixedOffsetS;
+  }
+  d.referenceDeg = heading::resampleHeadingDeg(tRef, ref, rec.t, d.alignment.offsetS);
+  d.usable.resize(n);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < n; ++i) covered += (d.usable[i] = std::isfinite(d.referenceDeg[i]));
+  if (covered == 0)
+    throw InputError(rec.source, 0,
+                     "reference column '" + rec.referenceName +
+                         "' never overlaps the AHRS time range after aligning the clocks");
+  return d;
+}
+
+}  // namespace magcal::evaluation
