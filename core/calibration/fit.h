@@ -79,7 +79,7 @@ struct FitResult {
   ParameterUncertainty uncertainty;
   PhysicalParameters physical;
   double predictedHeadingErrorDeg = 0.0;  ///< 1-sigma heading error the covariance predicts
-  CoverageReport coverage;
+  CoverageReport coverage{};
   std::vector<ModelCandidate> candidates;
   Verdict verdict;
   int iterations = 0;

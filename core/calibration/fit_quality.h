@@ -1,0 +1,28 @@
+#pragma once
+// Turning a refined parameter vector into a FitResult: the applied calibration, residual and
+// magnitude statistics, coverage, 1-sigma of every parameter by propagating the fit covariance,
+// the paper's physical parameters, the predicted heading error, and a verdict with reasons.
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/calibration/fit.h"
+#include "core/calibration/geometric_fit.h"
+
+namespace magcal {
+
+/// How well the sample directions span the sphere, from the spread of unit directions about a
+/// centre: eigenvalues of their covariance (full sphere: 1/3 each; planar: smallest ~0).
+struct Observability {
+  Eigen::Vector3d directionSpread = Eigen::Vector3d::Constant(1.0 / 3.0);  ///< ascending
+  Eigen::Vector3d meanDirection = Eigen::Vector3d::Zero();
+  [[nodiscard]] bool planar() const { return directionSpread(0) < 0.004; }
+  [[nodiscard]] bool narrow() const { return directionSpread(0) < 0.03; }
+};
+Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
+                                  const Eigen::Vector3d& centre);
+
+FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                    FitModel model, const fit::RefineOptions& refineOptions,
+                    const fit::Refined& refined, const Observability& observability);
+
+}  // namespace magcal

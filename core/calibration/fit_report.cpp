@@ -1,0 +1,58 @@
+// FitResult::report(): the one readable summary the CLI, the GUI and the PDF print.
+#include <sstream>
+
+#include "core/calibration/fit.h"
+
+namespace magcal {
+
+std::string FitResult::report() const {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  const std::string& u = calibration.unit;
+  s.precision(3);
+  s << "Model: " << toString(model) << " (" << sampleCount << " samples, " << iterations
+    << " iterations, " << terminationReason << ")\n";
+  for (const auto& c : candidates)
+    s << "  candidate " << toString(c.model) << ": held-out " << c.heldOutRms << " " << u
+      << ", train " << c.trainRms << " " << u << (c.chosen ? "  <- " : "  ") << c.note << "\n";
+  const auto& b = calibration.hardIron;
+  const auto& sb = uncertainty.hardIron;
+  s << "Hard iron: (" << b.x() << ", " << b.y() << ", " << b.z() << ") +- (" << sb.x() << ", "
+    << sb.y() << ", " << sb.z() << ") " << u << "\n";
+  s << "Soft iron W (symmetric, applied), 1-sigma in brackets:\n";
+  for (int i = 0; i < 3; ++i) {
+    s << "  ";
+    for (int j = 0; j < 3; ++j)
+      s << calibration.softIron(i, j) << " (" << uncertainty.softIron(i, j) << ")  ";
+    s << "\n";
+  }
+  s << "Field strength R: " << calibration.fieldStrength << " +- " << uncertainty.fieldStrength
+    << " " << u << "\n";
+  s << "Upper-triangular form U (paper, reported only):\n";
+  for (int i = 0; i < 3; ++i)
+    s << "  " << physical.upperTriangular(i, 0) << "  " << physical.upperTriangular(i, 1) << "  "
+      << physical.upperTriangular(i, 2) << "\n";
+  s.precision(4);
+  s << "Scale kx, ky, kz: " << physical.scale.x() << " +- " << physical.scaleSigma.x() << ", "
+    << physical.scale.y() << " +- " << physical.scaleSigma.y() << ", " << physical.scale.z()
+    << " +- " << physical.scaleSigma.z() << "\n";
+  s.precision(3);
+  s << "Non-orthogonality alpha, beta, gamma: " << physical.alphaDeg << " +- "
+    << physical.alphaSigmaDeg << ", " << physical.betaDeg << " +- " << physical.betaSigmaDeg << ", "
+    << physical.gammaDeg << " +- " << physical.gammaSigmaDeg << " deg\n";
+  s << "Residual RMS: " << residualRms << " " << u << " (" << residualRmsPercent << " % of R)\n";
+  s << "|B| spread: " << magnitudeSpreadBefore << " -> " << magnitudeSpreadAfter << " " << u
+    << "\n";
+  s.precision(1);
+  s << "Coverage: " << 100.0 * coverage.fraction << " % of regions, gaps " << coverage.gapsPercent
+    << " %, variance " << coverage.variancePercent << " %, wobble " << coverage.wobblePercent
+    << " %, fit error " << coverage.fitErrorPercent << " %\n";
+  s.precision(3);
+  s << "Predicted heading error (1 sigma): " << predictedHeadingErrorDeg << " deg\n";
+  s << "Verdict: " << (verdict.pass ? "PASS" : "FAIL") << "\n";
+  for (const auto& r : verdict.reasons) s << "  reason: " << r << "\n";
+  for (const auto& w : verdict.warnings) s << "  warning: " << w << "\n";
+  return s.str();
+}
+
+}  // namespace magcal

@@ -1,0 +1,312 @@
+#include "core/calibration/geometric_fit.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace magcal::fit {
+namespace {
+
+constexpr double kCauchy = 2.385;  // 95 % efficiency at the normal distribution
+
+struct Loss {
+  bool robust = false;
+  double scale = 1.0;  // c * s for Cauchy
+  double invSigma2 = 1.0;
+  // rho(r) / sigma^2 and the IRLS weight
+  void eval(double r, double& rho, double& w) const {
+    if (!robust) {
+      rho = 0.5 * r * r * invSigma2;
+      w = 1.0;
+      return;
+    }
+    const double t = r / scale;
+    rho = 0.5 * scale * scale * std::log1p(t * t) * invSigma2;
+    w = 1.0 / (1.0 + t * t);
+  }
+};
+
+template <int P>
+struct Normal {
+  Eigen::Matrix<double, P, P> h = Eigen::Matrix<double, P, P>::Zero();
+  Eigen::Matrix<double, P, 1> g = Eigen::Matrix<double, P, 1>::Zero();
+  double cost = 0.0;
+};
+
+// Jacobian of r = |W(m - b)| - R with respect to the first P entries of theta.
+template <int P>
+inline double residualAndJacobian(const Eigen::Matrix3d& w, const Theta& theta,
+                                  const Eigen::Vector3d& m, Eigen::Matrix<double, P, 1>& j) {
+  const Eigen::Vector3d u = m - theta.head<3>();
+  const Eigen::Vector3d y = w * u;
+  const double n = y.norm();
+  const Eigen::Vector3d e = y / n;
+  j.template head<3>() = -(w * e);
+  j(3) = -1.0;
+  if constexpr (P >= 6) {
+    j(4) = e.x() * u.x() - e.z() * u.z();
+    j(5) = e.y() * u.y() - e.z() * u.z();
+  }
+  if constexpr (P >= 9) {
+    j(6) = e.x() * u.y() + e.y() * u.x();
+    j(7) = e.x() * u.z() + e.z() * u.x();
+    j(8) = e.y() * u.z() + e.z() * u.y();
+  }
+  return n - theta(3);
+}
+
+template <int P>
+Normal<P> accumulate(const std::vector<Eigen::Vector3d>& samples, const Theta& theta, Shape shape,
+                     const Loss& loss) {
+  Normal<P> ne;
+  const Eigen::Matrix3d w = softIronOf(theta, shape);
+  Eigen::Matrix<double, P, 1> j;
+  double rho, wt;
+  for (const auto& m : samples) {
+    const double r = residualAndJacobian<P>(w, theta, m, j);
+    loss.eval(r, rho, wt);
+    ne.cost += rho;
+    const double ws = wt * loss.invSigma2;
+    ne.h.template selfadjointView<Eigen::Lower>().rankUpdate(j, ws);
+    ne.g.noalias() += (ws * r) * j;
+  }
+  ne.h = ne.h.template selfadjointView<Eigen::Lower>();
+  return ne;
+}
+
+template <int P>
+void addPriors(Normal<P>& ne, const Theta& theta, const Priors& priors) {
+  auto add = [&](int i, double mean, double sigma) {
+    if (i >= P || !(sigma > 0)) return;
+    const double inv = 1.0 / (sigma * sigma);
+    const double d = theta(i) - mean;
+    ne.cost += 0.5 * d * d * inv;
+    ne.g(i) += d * inv;
+    ne.h(i, i) += inv;
+  };
+  for (int i = 0; i < 3; ++i) add(i, priors.hardIronMean(i), priors.hardIronSigma);
+  if (priors.fieldStrength) add(3, *priors.fieldStrength, priors.fieldStrengthSigma);
+  add(4, 0.0, priors.scaleSigma);
+  add(5, 0.0, priors.scaleSigma);
+  for (int i = 6; i < 9; ++i) add(i, 0.0, priors.crossSigma);
+}
+
+bool plausible(const Theta& theta, Shape shape) {
+  if (!theta.allFinite() || !(theta(3) > 0)) return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(softIronOf(theta, shape),
+                                                     Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().minCoeff() > 0.2 && eig.eigenvalues().maxCoeff() < 5.0;
+}
+
+double robustSigma(const std::vector<Eigen::Vector3d>& samples, const Theta& theta, Shape shape) {
+  std::vector<double> r(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    r[i] = std::abs(residualOf(theta, shape, samples[i]));
+  auto mid = r.begin() + static_cast<long>(r.size() / 2);
+  std::nth_element(r.begin(), mid, r.end());
+  return 1.4826 * *mid;
+}
+
+template <int P>
+Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
+                const RefineOptions& options) {
+  Refined out;
+  Loss loss;
+  loss.invSigma2 = 1.0 / (options.noiseSigma * options.noiseSigma);
+  const int rounds = options.robust ? 4 : 1;
+  int totalIterations = 0;
+  std::string termination = "iteration limit";
+  for (int round = 0; round < rounds; ++round) {
+    if (options.robust) {
+      out.robustScale = std::max(robustSigma(samples, theta, options.shape), 1e-9 * theta(3));
+      loss.robust = true;
+      loss.scale = kCauchy * out.robustScale;
+    }
+    auto current = accumulate<P>(samples, theta, options.shape, loss);
+    addPriors<P>(current, theta, options.priors);
+    double lambda = 1e-4;
+    termination = "iteration limit";
+    for (int it = 0; it < options.maxIterations; ++it) {
+      if (options.cancelled && options.cancelled()) throw std::runtime_error("cancelled");
+      ++totalIterations;
+      Eigen::Matrix<double, P, P> a = current.h;
+      a.diagonal() += lambda * current.h.diagonal().cwiseMax(1e-12);
+      const Eigen::Matrix<double, P, 1> step = a.ldlt().solve(-current.g);
+      Theta trial = theta;
+      trial.head<P>() += step;
+      bool accepted = false;
+      if (step.allFinite() && plausible(trial, options.shape)) {
+        auto next = accumulate<P>(samples, trial, options.shape, loss);
+        addPriors<P>(next, trial, options.priors);
+        if (next.cost <= current.cost) {
+          const double gain = current.cost - next.cost;
+          theta = trial;
+          current = next;
+          accepted = true;
+          lambda = std::max(lambda * 0.2, 1e-12);
+          if (gain <= 1e-12 * current.cost + 1e-300 ||
+              step.norm() <= 1e-12 * (1.0 + theta.head<P>().norm())) {
+            termination = "converged (cost change below 1e-12)";
+            break;
+          }
+        }
+      }
+      if (!accepted) {
+        lambda *= 10.0;
+        if (lambda > 1e12) {
+          termination = "converged (no further decrease)";
+          break;
+        }
+      }
+    }
+    out.information.setZero();
+    out.information.topLeftCorner<P, P>() = current.h;
+  }
+  // Final statistics (unweighted RMS, weighted sigma, count of down-weighted samples).
+  double ss = 0, wss = 0, wsum = 0;
+  double rho, wt;
+  for (const auto& m : samples) {
+    const double r = residualOf(theta, options.shape, m);
+    loss.eval(r, rho, wt);
+    ss += r * r;
+    wss += wt * r * r;
+    wsum += wt;
+    if (wt < 0.5) ++out.downweighted;
+  }
+  const double n = static_cast<double>(samples.size());
+  out.residualRms = std::sqrt(ss / n);
+  out.sigmaEstimate = std::sqrt(wss / std::max(1.0, wsum - P));
+  out.theta = theta;
+  out.iterations = totalIterations;
+  out.termination = termination;
+  return out;
+}
+
+template <int P>
+CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
+                               const std::vector<std::uint8_t>& folds, int foldCount,
+                               const Refined& fit, const RefineOptions& options) {
+  Loss loss;
+  loss.invSigma2 = 1.0 / (options.noiseSigma * options.noiseSigma);
+  if (options.robust) {
+    loss.robust = true;
+    loss.scale = kCauchy * fit.robustScale;
+  }
+  std::vector<Normal<P>> perFold(static_cast<std::size_t>(foldCount));
+  const Eigen::Matrix3d w = softIronOf(fit.theta, options.shape);
+  Eigen::Matrix<double, P, 1> j;
+  double rho, wt;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double r = residualAndJacobian<P>(w, fit.theta, samples[i], j);
+    loss.eval(r, rho, wt);
+    auto& ne = perFold[folds[i]];
+    const double ws = wt * loss.invSigma2;
+    ne.h.template selfadjointView<Eigen::Lower>().rankUpdate(j, ws);
+    ne.g.noalias() += (ws * r) * j;
+  }
+  const Eigen::Matrix<double, P, P> total = fit.information.topLeftCorner<P, P>();
+  std::vector<Theta> thetas(static_cast<std::size_t>(foldCount), fit.theta);
+  std::vector<Eigen::Matrix3d> ws(static_cast<std::size_t>(foldCount));
+  for (int k = 0; k < foldCount; ++k) {
+    const Eigen::Matrix<double, P, P> hk = perFold[k].h.template selfadjointView<Eigen::Lower>();
+    const Eigen::Matrix<double, P, P> train = total - hk;
+    thetas[k].head<P>() += train.ldlt().solve(perFold[k].g);
+    ws[k] = softIronOf(thetas[k], options.shape);
+  }
+  // Held-out residuals; a robust fit clips them at 3 sigma so outliers do not pick the model.
+  const double clip = options.robust ? 3.0 * fit.robustScale : INFINITY;
+  double held = 0, train = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const int k = folds[i];
+    const Eigen::Vector3d& m = samples[i];
+    const double r =
+        std::min(std::abs((ws[k] * (m - thetas[k].head<3>())).norm() - thetas[k](3)), clip);
+    const double r0 = std::min(std::abs(residualOf(fit.theta, options.shape, m)), clip);
+    held += r * r;
+    train += r0 * r0;
+  }
+  const double n = static_cast<double>(samples.size());
+  return {std::sqrt(held / n), std::sqrt(train / n)};
+}
+
+}  // namespace
+
+int parameterCount(Shape shape) {
+  switch (shape) {
+    case Shape::Sphere:
+      return 4;
+    case Shape::Diagonal:
+      return 6;
+    case Shape::Full:
+      return 9;
+  }
+  return 9;
+}
+
+Eigen::Matrix3d softIronOf(const Theta& t, Shape shape) {
+  Eigen::Matrix3d w = Eigen::Matrix3d::Identity();
+  if (shape == Shape::Sphere) return w;
+  w(0, 0) = 1 + t(4);
+  w(1, 1) = 1 + t(5);
+  w(2, 2) = 1 - t(4) - t(5);
+  if (shape == Shape::Full) {
+    w(0, 1) = w(1, 0) = t(6);
+    w(0, 2) = w(2, 0) = t(7);
+    w(1, 2) = w(2, 1) = t(8);
+  }
+  return w;
+}
+
+Theta thetaFrom(const EllipsoidEstimate& start, Shape shape) {
+  Theta t = Theta::Zero();
+  const double s = 3.0 / start.softIron.trace();
+  const Eigen::Matrix3d w = start.softIron * s;
+  t.head<3>() = start.hardIron;
+  t(3) = start.fieldStrength * s;
+  if (shape != Shape::Sphere) {
+    t(4) = w(0, 0) - 1;
+    t(5) = w(1, 1) - 1;
+  }
+  if (shape == Shape::Full) {
+    t(6) = 0.5 * (w(0, 1) + w(1, 0));
+    t(7) = 0.5 * (w(0, 2) + w(2, 0));
+    t(8) = 0.5 * (w(1, 2) + w(2, 1));
+  }
+  if (shape == Shape::Sphere) t(3) = start.fieldStrength * std::cbrt(1.0);
+  return t;
+}
+
+double residualOf(const Theta& theta, Shape shape, const Eigen::Vector3d& m) {
+  return (softIronOf(theta, shape) * (m - theta.head<3>())).norm() - theta(3);
+}
+
+Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
+               const RefineOptions& options) {
+  switch (options.shape) {
+    case Shape::Sphere:
+      return refineP<4>(samples, start, options);
+    case Shape::Diagonal:
+      return refineP<6>(samples, start, options);
+    case Shape::Full:
+      return refineP<9>(samples, start, options);
+  }
+  throw std::logic_error("unknown shape");
+}
+
+CrossValidation crossValidate(const std::vector<Eigen::Vector3d>& samples,
+                              const std::vector<std::uint8_t>& folds, int foldCount,
+                              const Refined& fit, const RefineOptions& options) {
+  switch (options.shape) {
+    case Shape::Sphere:
+      return crossValidateP<4>(samples, folds, foldCount, fit, options);
+    case Shape::Diagonal:
+      return crossValidateP<6>(samples, folds, foldCount, fit, options);
+    case Shape::Full:
+      return crossValidateP<9>(samples, folds, foldCount, fit, options);
+  }
+  throw std::logic_error("unknown shape");
+}
+
+}  // namespace magcal::fit

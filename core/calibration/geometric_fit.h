@@ -1,0 +1,72 @@
+#pragma once
+// Geometric maximum-likelihood refinement: minimise sum rho(|W (m - b)| - R) by Levenberg-Marquardt
+// with the analytic Jacobian, the normal equations accumulated in one pass over the samples.
+// The overall scale is pinned (trace W = 3), so residuals stay in input units and shrinking W
+// is not rewarded. Gaussian priors (WMM field strength, plausible shape) enter as pseudo-
+// observations; they keep limited-tilt data from running away to a huge flat ellipsoid.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/calibration/algebraic_fit.h"
+
+namespace magcal::fit {
+
+enum class Shape { Sphere = 0, Diagonal = 1, Full = 2 };
+int parameterCount(Shape shape);  ///< 4, 6, 9
+
+/// theta = (b, R, shape terms): W = [[1+d1, e12, e13], [e12, 1+d2, e23], [e13, e23, 1-d1-d2]].
+using Theta = Eigen::Matrix<double, 9, 1>;
+using Matrix9 = Eigen::Matrix<double, 9, 9>;
+Eigen::Matrix3d softIronOf(const Theta& theta, Shape shape);
+Theta thetaFrom(const EllipsoidEstimate& start, Shape shape);  ///< rescaled to trace W = 3
+
+struct Priors {
+  std::optional<double> fieldStrength;  ///< mean of R
+  double fieldStrengthSigma = 0.0;
+  double scaleSigma = 0.2;  ///< d1, d2 about 0
+  double crossSigma = 0.1;  ///< e12, e13, e23 about 0
+  Eigen::Vector3d hardIronMean = Eigen::Vector3d::Zero();
+  double hardIronSigma = 0.0;  ///< 0: none; a very weak one keeps planar data finite
+};
+
+struct RefineOptions {
+  Shape shape = Shape::Full;
+  bool robust = false;
+  double noiseSigma = 1.0;  ///< weighting of the data against the priors, input units
+  Priors priors;
+  int maxIterations = 60;
+  std::function<bool()> cancelled;
+};
+
+struct Refined {
+  Theta theta = Theta::Zero();
+  Matrix9 information = Matrix9::Zero();  ///< data + prior normal matrix (1/sigma^2 units)
+  double residualRms = 0.0;               ///< unweighted RMS of residuals
+  double robustScale = 0.0;               ///< MAD-based sigma (robust fits)
+  double sigmaEstimate = 0.0;             ///< sqrt(sum w r^2 / (sum w - P))
+  std::size_t downweighted = 0;
+  int iterations = 0;
+  std::string termination;
+};
+
+/// Residual |W(m - b)| - R of one sample.
+double residualOf(const Theta& theta, Shape shape, const Eigen::Vector3d& m);
+
+Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
+               const RefineOptions& options);
+
+/// Held-out RMS by the one-step leave-fold-out approximation around the full-data optimum:
+/// theta_-k = theta + (H - H_k)^-1 g_k, residuals of fold k evaluated at theta_-k.
+struct CrossValidation {
+  double heldOutRms = 0.0;
+  double trainRms = 0.0;
+};
+CrossValidation crossValidate(const std::vector<Eigen::Vector3d>& samples,
+                              const std::vector<std::uint8_t>& folds, int foldCount,
+                              const Refined& fit, const RefineOptions& options);
+
+}  // namespace magcal::fit
