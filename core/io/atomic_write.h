@@ -1,0 +1,16 @@
+#pragma once
+// Files are written to a temporary name beside the target and renamed into place, so a failure
+// (bad input found half way, a full disk, a crash) never leaves a half-written output.
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace magcal::io {
+
+/// Calls write(stream) on a temporary file in the target's folder, then renames it to `path`.
+/// If write throws or the stream fails, the temporary file is removed and the error propagates
+/// (std::runtime_error naming the path for I/O failures).
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace magcal::io
