@@ -1,5 +1,6 @@
 #include "core/io/calibration_file.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <ctime>
 

@@ -275,18 +275,27 @@ MagnetometerData parseMagnetometer(const std::string& text, const std::string& s
       if (b == std::string::npos || line[b] == '#') continue;
       found = true;
       if (!line.empty() && line.back() == '\r') line.pop_back();
-      for (const auto& cell : splitLine(line, detectDelimiter(line)))
+      const char d = detectDelimiter(line);
+      for (const auto& cell : splitLine(line, d))
         if (!looksNumeric(cell)) header = true;
+      // Magneto-style text may mix blanks and tabs: numbers split on any blank are still data.
+      if (header && d == '\t') {
+        header = false;
+        for (const auto& cell : splitLine(line, ' '))
+          if (!looksNumeric(cell)) header = true;
+      }
     }
     if (!found) throw InputError(source, 0, "no samples (the file is empty or only comments)");
-    Table table = parseTable(text, source, header);
+    const bool blankSeparated =
+        text.find(',') == std::string::npos && text.find(';') == std::string::npos;
+    Table table = parseTable(text, source, header, !header && blankSeparated ? ' ' : 0);
     data = header ? parseCsv(std::move(table), options) : parseXyz(std::move(table));
   }
   if (data.mag.size() < options.minSamples)
     throw InputError(source, data.lines.empty() ? 0 : data.lines.back(),
                      "too few samples: " + std::to_string(data.mag.size()) + " (need at least " +
                          std::to_string(options.minSamples) + ")");
-  checkSampleGeometry(data.mag, data.lines, source);
+  if (options.checkGeometry) checkSampleGeometry(data.mag, data.lines, source);
   return data;
 }
 

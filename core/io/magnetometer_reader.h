@@ -27,6 +27,7 @@ struct MagnetometerData {
 
 struct ReadOptions {
   std::size_t minSamples = 10;  ///< fewer is bad input
+  bool checkGeometry = true;    ///< identical / collinear samples are bad input (for fitting)
 };
 
 /// Reads and validates (non-numeric cell, missing column, NaN/inf, too few samples, all samples

@@ -71,13 +71,15 @@ char detectDelimiter(const std::string& line) {
   return ' ';
 }
 
-Table parseTable(const std::string& text, const std::string& source, bool hasHeader) {
+Table parseTable(const std::string& text, const std::string& source, bool hasHeader,
+                 char delimiter) {
   Table table;
   table.source = source;
   std::istringstream in(text);
   std::string line;
   long lineNo = 0;
-  bool delimiterKnown = false;
+  bool delimiterKnown = delimiter != 0;
+  if (delimiterKnown) table.delimiter = delimiter;
   std::size_t width = 0;
   while (std::getline(in, line)) {
     ++lineNo;

@@ -32,7 +32,9 @@ char detectDelimiter(const std::string& line);
 /// Reads a table. '#' lines and blank lines are skipped. With hasHeader the first other line names
 /// the columns; every row must have as many cells as the header (or as the first row), else
 /// InputError(source, line, ...).
-Table parseTable(const std::string& text, const std::string& source, bool hasHeader);
+/// delimiter 0 detects it from the first line.
+Table parseTable(const std::string& text, const std::string& source, bool hasHeader,
+                 char delimiter = 0);
 
 /// Reads the whole file (InputError if it cannot be opened).
 std::string readTextFile(const std::string& path);
