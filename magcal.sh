@@ -15,6 +15,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config  # toolchain; ccache keeps rebuilds short
   libeigen3-dev            # linear algebra of every fitter and filter
   nlohmann-json3-dev       # calibration files and JSON output
+  libssl-dev               # SHA-256 (libcrypto) of input files in calibration provenance
   libserialport-dev        # real serial ports: listing with USB details, configuration
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5charts5-dev libqt5svg5-dev libqt5opengl5-dev  # GUI
