@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "core/common/input_error.h"
 #include "device/codecs/decoder.h"
 
 namespace magcal::codec::fuzz {
