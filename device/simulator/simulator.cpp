@@ -1,0 +1,111 @@
+#include "device/simulator/simulator.h"
+
+#include <nlohmann/json.hpp>
+
+#include "device/codecs/crc.h"
+#include "device/transport/tcp_transport.h"
+
+namespace magcal::sim {
+
+SimulatorConfig defaultRig(const std::string& ahrsProtocol, bool withReference, Scenario scenario,
+                           double rateHz, unsigned seed) {
+  SimulatorConfig c;
+  if (!ahrsProtocol.empty() && ahrsProtocol != "none") {
+    AhrsConfig a;
+    a.protocol = parseAhrsProtocol(ahrsProtocol);
+    a.rateHz = rateHz;
+    a.scenario = scenario;
+    a.seed = seed;
+    c.ahrs = a;
+  }
+  if (withReference) {
+    XsensConfig x;
+    x.rateHz = rateHz;
+    x.scenario = scenario;
+    x.seed = seed;
+    x.clock = ClockModel{12.5, 40.0};  // a separate crystal: offset and drift to be aligned
+    c.reference = x;
+  }
+  return c;
+}
+
+std::unique_ptr<Wire> Simulator::makeWire(int port, const std::string& name,
+                                          std::unique_ptr<device::Transport>& hostEnd) {
+  switch (config_.link) {
+    case Link::Pty:
+      return makePtyWire();
+    case Link::Tcp:
+      return makeTcpWire(port);
+    case Link::Memory: {
+      auto pipe = device::makeMemoryPipe(name);
+      hostEnd = std::move(pipe.host);
+      return makeMemoryWire(std::move(pipe.device), name);
+    }
+  }
+  return nullptr;
+}
+
+Simulator::Simulator(SimulatorConfig config) : config_(std::move(config)) {
+  auto eventFor = [this](const std::string& device) {
+    return [this, device](const std::string& text) {
+      if (config_.onEvent) config_.onEvent(device, text);
+    };
+  };
+  if (config_.ahrs) {
+    AhrsConfig a = *config_.ahrs;
+    a.powerLossAtCommit = a.powerLossAtCommit || config_.faults.powerLossAtCommit;
+    auto device = std::make_unique<SimulatedAhrs>(a);
+    activeGeneration_ = device->flash().state().active.generation;
+    device->setTruthSink(config_.ahrsTruth);
+    ahrs_ = std::make_unique<DeviceRunner>(std::move(device),
+                                           makeWire(config_.tcpPort, "sim-ahrs", ahrsHost_),
+                                           config_.faults, a.seed, eventFor("ahrs"));
+  }
+  if (config_.reference) {
+    auto device = std::make_unique<SimulatedXsens>(*config_.reference);
+    device->setTruthSink(config_.referenceTruth);
+    int port = config_.tcpPort ? config_.tcpPort + 1 : 0;
+    reference_ = std::make_unique<DeviceRunner>(
+        std::move(device), makeWire(port, "sim-reference", referenceHost_), config_.faults,
+        config_.reference->seed + 1, eventFor("reference"));
+  }
+}
+
+Simulator::~Simulator() { stop(); }
+
+void Simulator::start() {
+  if (ahrs_) ahrs_->start();
+  if (reference_) reference_->start();
+}
+
+void Simulator::stop() {
+  if (ahrs_) ahrs_->stop();
+  if (reference_) reference_->stop();
+}
+
+bool Simulator::running() const {
+  return (ahrs_ && ahrs_->running()) || (reference_ && reference_->running());
+}
+
+std::string Simulator::ahrsAddress() const { return ahrs_ ? ahrs_->address() : ""; }
+std::string Simulator::referenceAddress() const { return reference_ ? reference_->address() : ""; }
+
+SimulatedAhrs* Simulator::ahrsDevice() {
+  return ahrs_ ? static_cast<SimulatedAhrs*>(&ahrs_->device()) : nullptr;
+}
+
+std::string Simulator::describeJson() const {
+  nlohmann::json j;
+  if (ahrs_) {
+    j["ahrs"] = ahrs_->address();
+    j["ahrs_protocol"] = ahrs_->device().protocol();
+    j["active_generation"] = activeGeneration_;
+  }
+  if (reference_) {
+    j["reference"] = reference_->address();
+    j["reference_protocol"] = "xsens";
+  }
+  return j.dump();
+}
+
+}  // namespace magcal::sim
