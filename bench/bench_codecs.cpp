@@ -1,0 +1,122 @@
+// Decoding throughput of every codec on a realistic stream (goal: >= 50 MB/s on one core each),
+// fed in 4 KiB chunks as a reader thread would, plus resynchronisation speed on pure noise.
+#include <benchmark/benchmark.h>
+
+#include <functional>
+#include <random>
+
+#include "device/codecs/mahrs.h"
+#include "device/codecs/motioncal.h"
+#include "device/codecs/nmea.h"
+#include "device/codecs/xsens.h"
+
+namespace {
+
+using namespace magcal::codec;
+constexpr std::size_t kStreamBytes = 4 << 20;
+
+std::vector<std::uint8_t> repeatUntilFull(
+    const std::function<std::vector<std::uint8_t>(int)>& make) {
+  std::vector<std::uint8_t> out;
+  for (int i = 0; out.size() < kStreamBytes; ++i) {
+    const auto f = make(i);
+    out.insert(out.end(), f.begin(), f.end());
+  }
+  return out;
+}
+
+std::vector<std::uint8_t> text(const std::string& s) { return {s.begin(), s.end()}; }
+
+void run(benchmark::State& state, Decoder& d, const std::vector<std::uint8_t>& stream) {
+  std::size_t samples = 0, messages = 0;
+  d.setSampleHandler([&](const magcal::Sample&) { ++samples; });
+  d.setMessageHandler([&](const Message&) { ++messages; });
+  constexpr std::size_t kChunk = 4096;
+  for (auto _ : state) {
+    for (std::size_t pos = 0; pos < stream.size(); pos += kChunk)
+      d.feed(stream.data() + pos, std::min(kChunk, stream.size() - pos), 0.0);
+    benchmark::DoNotOptimize(samples);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * stream.size()));
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(samples + messages), benchmark::Counter::kIsRate);
+  state.counters["errors"] = static_cast<double>(d.stats().checksumErrors + d.stats().malformed);
+}
+
+void BM_XsensDecode(benchmark::State& state) {
+  const auto stream = repeatUntilFull([](int i) {
+    xsens::DataPacket p;
+    p.packetCounter = static_cast<std::uint16_t>(i);
+    p.sampleTimeFine = static_cast<std::uint32_t>(i * 25);
+    p.quaternion = Eigen::Quaterniond(0.9, 0.1, -0.2, 0.3).normalized();
+    p.acc = Eigen::Vector3d(0.1, 0.2, 9.81);
+    p.gyr = Eigen::Vector3d(0.01, -0.02, 0.03);
+    p.mag = Eigen::Vector3d(0.4, -0.1, 0.9);
+    p.statusWord = 3;
+    return xsens::encodeMtData2(p);
+  });
+  xsens::XsensDecoder d;
+  run(state, d, stream);
+}
+BENCHMARK(BM_XsensDecode)->Unit(benchmark::kMillisecond);
+
+void BM_MotionCalDecode(benchmark::State& state) {
+  const auto stream = repeatUntilFull([](int i) {
+    const Eigen::Vector3d acc(0.12, -0.34, -9.81), gyr(0.0123, -0.002, 0.5),
+        mag(22.5 + i % 7, -5.25, 40);
+    return text(motioncal::encodeRaw(motioncal::rawCounts(acc, gyr, mag)) +
+                motioncal::encodeUni(acc, gyr, mag));
+  });
+  motioncal::MotionCalDecoder d;
+  run(state, d, stream);
+}
+BENCHMARK(BM_MotionCalDecode)->Unit(benchmark::kMillisecond);
+
+void BM_NmeaDecode(benchmark::State& state) {
+  nmea::Message a;
+  a.utcTime = "123456.789";
+  a.trueHeadingDeg = 123.45;
+  a.rollDeg = -1.23;
+  a.pitchDeg = 2.34;
+  a.rollSigmaDeg = a.pitchSigmaDeg = 0.05;
+  a.headingSigmaDeg = 0.1;
+  a.gnssQuality = 1;
+  a.imuAlignment = 3;
+  const std::string pashr = nmea::encodePashr(a);
+  const auto stream = repeatUntilFull([&](int i) {
+    return text(nmea::encodeHdt((i % 3600) / 10.0) + nmea::encodeHdg(120.2, 0.0, -3.1) + pashr);
+  });
+  nmea::NmeaDecoder d;
+  run(state, d, stream);
+}
+BENCHMARK(BM_NmeaDecode)->Unit(benchmark::kMillisecond);
+
+void BM_MahrsDecode(benchmark::State& state) {
+  mahrs::Encoder enc;
+  const auto stream = repeatUntilFull([&](int i) {
+    mahrs::SensorFrame f;
+    f.counter = static_cast<std::uint32_t>(i);
+    f.deviceTimeUs = static_cast<std::uint64_t>(i) * 1000;
+    f.mag = Eigen::Vector3f(20, -3, 41);
+    f.acc = Eigen::Vector3f(0.1f, 0.2f, -9.81f);
+    return enc(f);
+  });
+  mahrs::MahrsDecoder d;
+  run(state, d, stream);
+}
+BENCHMARK(BM_MahrsDecode)->Unit(benchmark::kMillisecond);
+
+// Worst case for a scanner: nothing but noise, so every candidate start must be rejected quickly.
+void BM_ResyncOnNoise(benchmark::State& state) {
+  static const std::vector<std::string> names{"xsens", "motioncal", "nmea", "mahrs"};
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> noise(kStreamBytes);
+  for (auto& b : noise) b = static_cast<std::uint8_t>(byte(rng));
+  auto d = makeDecoder(names.at(static_cast<std::size_t>(state.range(0))));
+  state.SetLabel(names.at(static_cast<std::size_t>(state.range(0))));
+  run(state, *d, noise);
+}
+BENCHMARK(BM_ResyncOnNoise)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+}  // namespace
