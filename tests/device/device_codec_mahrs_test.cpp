@@ -60,6 +60,7 @@ TEST(MahrsCodec, SensorFrameLayoutAndSample) {
   EXPECT_EQ(frame[4], 0x01);
   EXPECT_EQ(frame[5], 200);
   EXPECT_EQ(frame[6], crc8(frame.data() + 2, 4));
+  EXPECT_EQ(frame[6], 0x7A);  // docs/protocol.md section 7
   EXPECT_EQ(frame[7], 0x04);  // counter, little-endian
   MahrsDecoder d;
   feedAll(d, frame, 5.0);
