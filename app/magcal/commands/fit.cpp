@@ -68,17 +68,17 @@ int runFit(const std::vector<std::string>& argv) {
   file.fit.calibration.unit = data.unit;
   file.robust = options.robust;
   std::vector<std::string> notes;
+  double scale = 1.0;  // input unit -> uT, folded into W and R
   if (toMicrotesla) {
-    scaleOutput(file.fit, *toMicrotesla);
+    scale = *toMicrotesla;
     file.outputUnit = "uT";
   } else if (expected && file.fit.calibration.fieldStrength > 0) {
     // Unknown unit: the world magnetic model says how long the calibrated vector must be.
-    const double s = expected->field.total / file.fit.calibration.fieldStrength;
-    scaleOutput(file.fit, s);
+    scale = expected->field.total / file.fit.calibration.fieldStrength;
     file.outputUnit = "uT";
-    const std::string guess = likelyUnit(s);
+    const std::string guess = likelyUnit(scale);
     std::ostringstream note;
-    note << "input unit unknown: scaled to uT by the WMM field (" << s << " uT per input unit"
+    note << "input unit unknown: scaled to uT by the WMM field (" << scale << " uT per input unit"
          << (guess.empty() ? ", raw counts?" : ", looks like " + guess) << ")";
     notes.push_back(note.str());
   } else {
@@ -94,6 +94,8 @@ int runFit(const std::vector<std::string>& argv) {
       notes.push_back(expected->date + " is outside WMM2025's validity (2025 to 2030)");
   }
   for (const auto& n : notes) file.fit.verdict.warnings.push_back(n);
+  const std::string report = file.fit.report();  // in input units, before the output scaling
+  scaleOutput(file.fit, scale);
   file.provenance.inputFile = input;
   file.provenance.inputSha256 = io::sha256Hex(bytes);
   file.provenance.sampleCount = data.mag.size();
@@ -109,8 +111,10 @@ int runFit(const std::vector<std::string>& argv) {
     if (expected)
       std::printf("expected field (WMM2025, %s): |B| %.2f uT, inclination %.2f deg\n",
                   expected->date.c_str(), expected->field.total, expected->field.inclinationDeg);
-    std::cout << file.fit.report();
-    for (const auto& n : notes) std::cout << "note: " << n << "\n";
+    std::cout << report;
+    if (scale != 1.0)
+      std::printf("Output in uT: W and R scaled by %.6g, field strength %.3f uT\n", scale,
+                  file.fit.calibration.fieldStrength);
     std::cout << "output unit: " << file.outputUnit << "\nwrote " << output << "\n";
   }
   return file.fit.verdict.pass ? kOk : kFailure;

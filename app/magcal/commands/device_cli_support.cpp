@@ -1,0 +1,53 @@
+#include "app/magcal/commands/device_cli_support.h"
+
+#include <csignal>
+#include <cstdio>
+
+#include "device/transport/open_transport.h"
+
+namespace magcal::cli {
+namespace {
+volatile std::sig_atomic_t stopFlag = 0;
+void onStop(int) { stopFlag = 1; }
+}  // namespace
+
+void installStopHandlers() {
+  std::signal(SIGINT, onStop);
+  std::signal(SIGTERM, onStop);
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+bool stopRequested() { return stopFlag != 0; }
+
+std::unique_ptr<device::StreamReader> openStream(const std::string& protocol,
+                                                 const std::string& port, int baud,
+                                                 device::StreamOptions options) {
+  auto decoder = codec::makeDecoder(protocol);  // first: a typo in --protocol is bad input
+  return std::make_unique<device::StreamReader>(device::openTransport(port, baud),
+                                                std::move(decoder), std::move(options));
+}
+
+std::string statisticsReport(const device::StreamStats& s) {
+  char text[1024];
+  double span = s.lastDataTime > s.firstDataTime ? s.lastDataTime - s.firstDataTime : 0.0;
+  double meanRate = span > 0 && s.samples > 1 ? static_cast<double>(s.samples - 1) / span : 0.0;
+  std::snprintf(
+      text, sizeof text,
+      "port %s (%s): %s\n"
+      "  bytes %llu, frames %llu, samples %llu, rate %.1f Hz (mean %.1f Hz over %.2f s)\n"
+      "  checksum errors %llu, resyncs %llu (%llu bytes skipped), malformed %llu\n"
+      "  counter gaps %llu (%llu frames lost), queue overflow %llu\n",
+      s.port.c_str(), s.protocol.c_str(), device::stateName(s.state),
+      static_cast<unsigned long long>(s.bytes), static_cast<unsigned long long>(s.frames),
+      static_cast<unsigned long long>(s.samples), s.rateHz, meanRate, span,
+      static_cast<unsigned long long>(s.checksumErrors), static_cast<unsigned long long>(s.resyncs),
+      static_cast<unsigned long long>(s.skippedBytes), static_cast<unsigned long long>(s.malformed),
+      static_cast<unsigned long long>(s.counterGaps), static_cast<unsigned long long>(s.lostFrames),
+      static_cast<unsigned long long>(s.queueOverflow));
+  std::string out = text;
+  if (s.state == device::StreamState::Vanished)
+    out += "  device vanished: " + s.disconnectReason + " (data received before is kept)\n";
+  return out;
+}
+
+}  // namespace magcal::cli

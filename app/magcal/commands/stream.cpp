@@ -1,0 +1,79 @@
+// magcal stream: decode a live stream into CSV and print the stream statistics at the end.
+#include <chrono>
+#include <iostream>
+
+#include "app/magcal/arguments.h"
+#include "app/magcal/command_registry.h"
+#include "app/magcal/commands/device_cli_support.h"
+#include "device/stream/sample_csv.h"
+
+namespace magcal::cli {
+namespace {
+
+int runStream(const std::vector<std::string>& argv) {
+  const Arguments args(argv, {"--protocol", "--port", "--baud", "--duration", "--output", "-o"},
+                       {});
+  args.requirePositional(0, "no positional arguments");
+  const std::string protocol = args.required("--protocol");
+  const std::string port = args.required("--port");
+  const long baud = args.integer("--baud", 115200);
+  const double duration = args.number("--duration", 0.0);
+  if (baud <= 0) throw UsageError("--baud must be positive");
+  if (duration < 0) throw UsageError("--duration must not be negative");
+  auto output = args.value("--output");
+  if (!output) output = args.value("-o");
+
+  installStopHandlers();
+  auto stream = openStream(protocol, port, static_cast<int>(baud));
+  std::unique_ptr<device::SampleCsvWriter> csv;
+  if (output) csv = std::make_unique<device::SampleCsvWriter>(*output);
+  bool headerDone = false;
+  device::CsvColumns columns;
+  auto emit = [&](const std::vector<Sample>& samples) {
+    for (const auto& s : samples) {
+      if (csv) {
+        csv->write(s);
+        continue;
+      }
+      if (!headerDone) {
+        columns = device::CsvColumns::of(s);
+        std::cout << columns.header() << "\n";
+        headerDone = true;
+      }
+      std::cout << device::csvRow(s, columns) << "\n";
+    }
+  };
+  stream->start();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!stopRequested()) {
+    emit(stream->samples().waitAndTake(100));
+    if (!stream->running()) break;  // vanished
+    if (duration > 0 &&
+        std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration))
+      break;
+  }
+  stream->stop();
+  emit(stream->samples().takeAll());
+  if (csv) csv->close();
+  std::cout.flush();
+  const auto stats = stream->stats();
+  std::cerr << statisticsReport(stats);
+  return stats.state == device::StreamState::Vanished ? kFailure : kOk;
+}
+
+}  // namespace
+
+MAGCAL_REGISTER_COMMAND(Command{
+    "stream", "decode a live serial/pty/TCP stream into CSV, with statistics",
+    "usage: magcal stream --protocol xsens|motioncal|nmea|mahrs --port PORT [--baud N]\n"
+    "                     [--duration S] [--output FILE.csv]\n\n"
+    "PORT is a device path (/dev/ttyUSB0, /dev/pts/5) or tcp://HOST:PORT. Without --duration,\n"
+    "streams until Ctrl-C. Without --output, CSV goes to stdout. Columns (present only when the\n"
+    "protocol carries them): t (host monotonic s), t_device (s), counter, mag_x..z (uT, Xsens "
+    "a.u.),\n"
+    "acc_x..z (m/s^2), gyr_x..z (rad/s), roll_deg,pitch_deg,yaw_deg, qw,qx,qy,qz (body to ENU),\n"
+    "heading_deg, status. Statistics go to stderr. Exit 1 if the device vanished (the CSV keeps\n"
+    "what arrived before).",
+    runStream});
+
+}  // namespace magcal::cli
