@@ -1,0 +1,149 @@
+// The main window under Xvfb: it opens, draws a point cloud and the fitted ellipsoid in uT, the
+// live charts and statistics take paired samples, and the 3-D view stays fast with 100k points.
+#include <QTabWidget>
+#include <QtTest>
+#include <cmath>
+#include <random>
+
+#include "core/calibration/coverage.h"
+#include "core/heading/frames.h"
+#include "ui/application_setup.h"
+#include "ui/device_session.h"
+#include "ui/live_dashboard.h"
+#include "ui/main_window.h"
+#include "ui/point_cloud_view.h"
+#include "ui_test_support.h"
+
+using magcal::Calibration;
+using magcal::Sample;
+using namespace magcal::ui;
+
+namespace {
+
+// Samples of a known field (50 uT, dip 60 deg) seen through a known distortion: raw = W^-1 m + b.
+struct Truth {
+  Calibration cal;
+  Truth() {
+    cal.hardIron = Eigen::Vector3d(12.0, -7.0, 20.0);
+    Eigen::Matrix3d w;
+    w << 1.10, 0.05, -0.02, 0.05, 0.92, 0.03, -0.02, 0.03, 1.04;
+    cal.softIron = w;
+    cal.fieldStrength = 50.0;
+  }
+};
+
+std::vector<Sample> rotatingSamples(const Truth& truth, int count, double t0, double rate) {
+  std::vector<Sample> out;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  const double dip = 60.0 * M_PI / 180.0;
+  const Eigen::Vector3d fieldNed(50.0 * std::cos(dip), 0.0, 50.0 * std::sin(dip));
+  for (int i = 0; i < count; ++i) {
+    const double yaw = 0.05 * i, pitch = 0.8 * std::sin(0.013 * i),
+                 roll = 1.2 * std::sin(0.007 * i);
+    const Eigen::Quaterniond q = magcal::heading::fromEuler(yaw, pitch, roll);  // body -> NED
+    const Eigen::Vector3d mBody = q.conjugate() * fieldNed;
+    Sample s;
+    s.hostTime = t0 + i / rate;
+    s.mag = truth.cal.softIron.inverse() * mBody + truth.cal.hardIron +
+            Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    s.acc = q.conjugate() * Eigen::Vector3d(0, 0, -9.81);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void opensAndDrawsCalibratedCloud() {
+    MainWindow window;
+    window.resize(1500, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Truth truth;
+    const auto samples = rotatingSamples(truth, 3000, 100.0, 100.0);
+    window.dashboard()->addSamples(DeviceRole::Ahrs, samples);
+    window.dashboard()->setCalibration(truth.cal, QStringLiteral("known truth"));
+    QCOMPARE(window.dashboard()->view()->pointCount(), std::size_t(3000));
+    std::array<int, 100> counts{};
+    for (const auto& s : samples) counts[magcal::coverageRegion(truth.cal.apply(*s.mag))]++;
+    window.dashboard()->view()->setCoverage(counts, 50.0, truth.cal.hardIron);
+    QTest::qWait(300);
+    const QImage frame = window.dashboard()->view()->renderImage();
+    frame.save(magcal::test::outputDir() + QStringLiteral("/main_window_3d.png"));
+    const QString path = magcal::test::saveScreenshot(&window, QStringLiteral("main_window"));
+    QVERIFY(QFileInfo::exists(path));
+    qInfo("screenshot: %s, 3-D frame %dx%d", qPrintable(path), frame.width(), frame.height());
+    QVERIFY2(magcal::test::distinctColours(frame) > 50, "3-D view rendered nothing");
+  }
+
+  void demoShowsLiveDataWithoutAClick() {
+    MainWindowOptions options;
+    options.demo = true;
+    MainWindow window(options);
+    window.resize(1500, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // Both simulated devices stream within seconds; the cloud and the paired heading error grow.
+    QTRY_VERIFY_WITH_TIMEOUT(window.dashboard()->view()->pointCount() > 200, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.dashboard()->pairedSamples() > 50, 10000);
+    QVERIFY(window.session()->isStreaming(DeviceRole::Ahrs));
+    QVERIFY(window.session()->isStreaming(DeviceRole::Reference));
+    QTest::qWait(500);
+    magcal::test::saveScreenshot(&window, QStringLiteral("demo_main_window"));
+  }
+
+  void pairsReferenceHeadingAndComputesError() {
+    LiveDashboard dash;
+    dash.resize(1000, 700);
+    dash.show();
+    Truth truth;
+    dash.setCalibration(truth.cal, QStringLiteral("truth"));
+    // A level unit turning slowly; the reference reports the true heading, so the calibrated
+    // magnetic heading must agree to within the noise.
+    const double dip = 60.0 * M_PI / 180.0;
+    const Eigen::Vector3d fieldNed(50.0 * std::cos(dip), 0.0, 50.0 * std::sin(dip));
+    for (int i = 0; i < 720; ++i) {
+      const double yawDeg = i * 0.5;
+      const auto q = magcal::heading::fromEuler(yawDeg * M_PI / 180.0, 0, 0);
+      Sample ref;
+      ref.hostTime = i * 0.02;
+      ref.headingDeg = yawDeg;
+      dash.addSamples(DeviceRole::Reference, {ref});
+      Sample s;
+      s.hostTime = i * 0.02 + 0.001;
+      s.mag = truth.cal.softIron.inverse() * (q.conjugate() * fieldNed) + truth.cal.hardIron;
+      s.acc = q.conjugate() * Eigen::Vector3d(0, 0, -9.81);
+      dash.addSamples(DeviceRole::Ahrs, {s});
+    }
+    QVERIFY(dash.pairedSamples() > 300);
+    const auto stats = dash.statistics().windowStats();
+    QVERIFY2(stats.rms < 0.05, qPrintable(QString::number(stats.rms)));
+    int filledBins = 0;
+    for (int b = 0; b < LiveStatistics::kBins; ++b)
+      filledBins += dash.statistics().binStats(b).count > 0;
+    QCOMPARE(filledBins, LiveStatistics::kBins);
+  }
+
+  void renderStaysFastWith100kPoints() {
+    PointCloudView view;
+    view.resize(900, 700);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    Truth truth;
+    const auto samples = rotatingSamples(truth, 100000, 0.0, 100.0);
+    for (const auto& s : samples) view.appendRaw(*s.mag);
+    view.setCalibration(truth.cal);
+    (void)view.renderImage();
+    const double seconds = view.measureRenderSeconds(30);
+    qInfo("100k points: %.1f ms per frame (%.0f fps)", seconds * 1e3, 1.0 / seconds);
+    // Software OpenGL under Xvfb on a shared machine: the bound is loose, the figure is reported.
+    QVERIFY2(seconds < 3.0, qPrintable(QString::number(seconds)));
+  }
+};
+
+MAGCAL_GUI_TEST_MAIN(MainWindowTest)
+#include "ui_main_window_test.moc"

@@ -1,0 +1,61 @@
+#include "ui_test_support.h"
+
+#include <QDir>
+#include <QSet>
+#include <QStandardPaths>
+#include <QWidget>
+
+#include "ui/application_setup.h"
+
+namespace magcal::test {
+
+QString outputDir() {
+  QString base = qEnvironmentVariable("MAGCAL_TEST_OUTPUT");
+  if (base.isEmpty()) base = QDir::tempPath() + QStringLiteral("/magcal-test-output");
+  const QString dir = base + QStringLiteral("/ui");
+  QDir().mkpath(dir);
+  return dir;
+}
+
+QString saveScreenshot(QWidget* widget, const QString& name) {
+  const QString path = outputDir() + QLatin1Char('/') + name + QStringLiteral(".png");
+  widget->grab().save(path);
+  return path;
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  for (int y = 0; y < img.height(); y += 3)
+    for (int x = 0; x < img.width(); x += 3) colours.insert(img.pixel(x, y));
+  return colours.size();
+}
+
+StallMonitor::StallMonitor() {
+  timer_.setInterval(2);
+  timer_.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&timer_, &QTimer::timeout, this, [this] {
+    const qint64 now = clock_.nsecsElapsed();
+    longest_ = std::max(longest_, now - last_);
+    last_ = now;
+  });
+}
+
+void StallMonitor::start() {
+  longest_ = 0;
+  clock_.start();
+  last_ = 0;
+  timer_.start();
+}
+
+void StallMonitor::stop() { timer_.stop(); }
+
+int runTests(QObject* test, int argc, char** argv) {
+  // Tests never read or overwrite the user's settings.
+  QStandardPaths::setTestModeEnabled(true);
+  ui::setApplicationIdentity();
+  QApplication::setApplicationName(QStringLiteral("MagCal Workstation Test"));
+  return QTest::qExec(test, argc, argv);
+}
+
+}  // namespace magcal::test

@@ -1,0 +1,49 @@
+#pragma once
+// Shared by the GUI tests: a main() that prepares VTK's OpenGL format and isolated QSettings,
+// the screenshot folder, and an event-loop stall monitor.
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <QtTest>
+
+#include "ui/point_cloud_view.h"
+
+class QWidget;
+
+namespace magcal::test {
+
+/// $MAGCAL_TEST_OUTPUT/ui (created), else a folder under the system temp dir.
+QString outputDir();
+/// Grabs the widget (VTK views included) into outputDir()/name.png; returns the path.
+QString saveScreenshot(QWidget* widget, const QString& name);
+/// Number of distinct colours in a widget grab: a blank or black window has one or two.
+int distinctColours(const QImage& image);
+
+/// Measures the longest gap between 2 ms timer ticks on the GUI thread: how long the event loop
+/// was blocked (a blocked loop delays every repaint and input event by as much).
+class StallMonitor : public QObject {
+ public:
+  StallMonitor();
+  void start();
+  void stop();
+  [[nodiscard]] double longestStallMs() const { return longest_ / 1e6; }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 last_ = 0, longest_ = 0;
+};
+
+int runTests(QObject* test, int argc, char** argv);
+
+}  // namespace magcal::test
+
+#define MAGCAL_GUI_TEST_MAIN(TestClass)               \
+  int main(int argc, char** argv) {                   \
+    magcal::ui::prepareOpenGlFormat();                \
+    QApplication app(argc, argv);                     \
+    TestClass test;                                   \
+    return magcal::test::runTests(&test, argc, argv); \
+  }

@@ -1,0 +1,115 @@
+#include "ui/device_link.h"
+
+#include <stdexcept>
+
+#include "device/codecs/decoder.h"
+#include "device/stream/host_clock.h"
+#include "device/stream/stream_reader.h"
+#include "device/transport/open_transport.h"
+#include "device/writeback/calibration_writer.h"
+#include "ui/simulated_rig.h"
+
+namespace magcal::ui {
+
+DeviceLink::DeviceLink(DeviceChoice choice, std::unique_ptr<device::StreamReader> reader,
+                       std::shared_ptr<SimulatedRig> rig)
+    : choice_(std::move(choice)), reader_(std::move(reader)), rig_(std::move(rig)) {}
+
+DeviceLink::~DeviceLink() {
+  if (reader_) reader_->stop();
+}
+
+std::vector<Sample> DeviceLink::take() { return reader_->samples().takeAll(); }
+
+LinkStatus DeviceLink::status() {
+  const device::StreamStats st = reader_->stats();
+  LinkStatus s;
+  s.rateHz = st.rateHz;
+  s.samples = st.samples;
+  s.checksumErrors = st.checksumErrors;
+  s.lostFrames = st.lostFrames;
+  // "checksum errors" is a state only while errors keep coming (within the last ~2 s).
+  const double now = st.lastDataTime;
+  if (st.checksumErrors != lastChecksumErrors_) {
+    recentErrors_ = true;
+    lastErrorCheck_ = now;
+    lastChecksumErrors_ = st.checksumErrors;
+  } else if (now - lastErrorCheck_ > 2.0) {
+    recentErrors_ = false;
+  }
+  switch (st.state) {
+    case device::StreamState::Starting:
+      s.state = LinkState::Connecting;
+      break;
+    case device::StreamState::Running:
+      s.state = st.samples == 0 ? LinkState::NoData
+                : recentErrors_ ? LinkState::ChecksumErrors
+                                : LinkState::Streaming;
+      break;
+    case device::StreamState::Vanished:
+      s.state = LinkState::Lost;
+      s.detail = QString::fromStdString(st.disconnectReason);
+      break;
+    case device::StreamState::Stopped:
+      s.state = LinkState::Disconnected;
+      break;
+  }
+  return s;
+}
+
+device::WriteResult DeviceLink::writeCalibration(const Calibration& calibration,
+                                                 bool validationPassed) {
+  device::WriteOptions options;
+  options.validationPassed = validationPassed;
+  if (choice_.protocol == QLatin1String("mahrs"))
+    return device::writeMahrs(*reader_, device::toMahrsImage(calibration), options);
+  if (choice_.protocol == QLatin1String("motioncal"))
+    return device::writeMotionCal(*reader_, device::toMotionCal(calibration), options);
+  device::WriteResult r;
+  r.failure = device::WriteFailure::Rejected;
+  r.reason = "protocol " + choice_.protocol.toStdString() + " has no calibration write";
+  return r;
+}
+
+std::optional<Calibration> DeviceLink::readCalibration(std::string& why) {
+  if (choice_.protocol != QLatin1String("mahrs")) {
+    why = "protocol " + choice_.protocol.toStdString() + " cannot read a calibration back";
+    return std::nullopt;
+  }
+  auto image = device::readActiveMahrs(*reader_, 1500, why);
+  if (!image) return std::nullopt;
+  Calibration c;
+  c.hardIron = image->hardIron;
+  c.softIron = image->softIron;
+  c.fieldStrength = image->fieldStrengthUt;
+  return c;
+}
+
+std::string DeviceLink::identity() const {
+  return choice_.protocol.toStdString() + " on " +
+         (rig_ ? std::string("simulated device") : choice_.port.toStdString());
+}
+
+namespace {
+std::unique_ptr<DeviceLink> startLink(const DeviceChoice& choice,
+                                      std::unique_ptr<device::Transport> transport,
+                                      std::shared_ptr<SimulatedRig> rig) {
+  auto decoder = codec::makeDecoder(choice.protocol.toStdString());
+  auto reader = std::make_unique<device::StreamReader>(std::move(transport), std::move(decoder));
+  reader->start();
+  return std::make_unique<DeviceLink>(choice, std::move(reader), std::move(rig));
+}
+}  // namespace
+
+std::unique_ptr<DeviceLink> openPortLink(const DeviceChoice& choice) {
+  return startLink(choice, device::openTransport(choice.port.toStdString(), choice.baud), nullptr);
+}
+
+std::unique_ptr<DeviceLink> openSimulatedLink(const DeviceChoice& choice,
+                                              std::unique_ptr<device::Transport> transport,
+                                              std::shared_ptr<SimulatedRig> rig) {
+  if (!transport) throw std::runtime_error("simulated device: link already in use");
+  return startLink(choice, std::move(transport), std::move(rig));
+}
+
+}  // namespace magcal::ui

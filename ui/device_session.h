@@ -1,0 +1,61 @@
+#pragma once
+// The GUI's side of the device layer: one link per role (AHRS, reference), each a device reader
+// thread with a sample queue. A 30 Hz timer on the GUI thread takes what is new and emits it, so
+// the GUI never blocks on a port. A link that dies keeps what it delivered and reports Lost.
+// "Simulated devices" share one in-process rig (simulated_rig.h) whose AHRS has a flash file.
+#include <QObject>
+#include <QTimer>
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/common/sample.h"
+#include "device/simulator/motion.h"
+#include "ui/device_panel.h"
+
+namespace magcal::ui {
+
+class DeviceLink;
+class SimulatedRig;
+
+class DeviceSession : public QObject {
+  Q_OBJECT
+ public:
+  explicit DeviceSession(QObject* parent = nullptr);
+  ~DeviceSession() override;
+
+  /// Opens the port or the simulated device; on failure the status says why (detail).
+  void connectDevice(DeviceRole role, const DeviceChoice& choice);
+  void disconnectDevice(DeviceRole role);
+  [[nodiscard]] LinkStatus status(DeviceRole role) const;
+  [[nodiscard]] bool isStreaming(DeviceRole role) const;
+  [[nodiscard]] DeviceLink* link(DeviceRole role) const;
+
+  /// Motion of the simulated rig (tumble for collection, walk/turntable for heading data); the
+  /// simulated links are reopened on a new rig with the same flash file.
+  void setSimulatedScenario(sim::Scenario scenario);
+  [[nodiscard]] sim::Scenario simulatedScenario() const { return scenario_; }
+  void setSimulatorFlashPath(const QString& path) { flashPath_ = path; }
+  [[nodiscard]] QString simulatorFlashPath() const { return flashPath_; }
+
+ signals:
+  void samplesArrived(magcal::ui::DeviceRole role, const std::vector<magcal::Sample>& samples);
+  void statusChanged(magcal::ui::DeviceRole role, const magcal::ui::LinkStatus& status);
+
+ private:
+  void poll();
+  std::shared_ptr<SimulatedRig> rigFor(DeviceRole role, const DeviceChoice& choice);
+  std::array<std::unique_ptr<DeviceLink>, 2> links_;
+  std::array<LinkStatus, 2> status_;
+  std::shared_ptr<SimulatedRig> rig_;
+  std::array<bool, 2> rigEndTaken_{false, false};
+  sim::Scenario scenario_ = sim::Scenario::Tumble;
+  QString flashPath_;
+  QTimer timer_;
+};
+
+}  // namespace magcal::ui
+
+Q_DECLARE_METATYPE(magcal::ui::DeviceRole)
+Q_DECLARE_METATYPE(magcal::ui::LinkStatus)
+Q_DECLARE_METATYPE(std::vector<magcal::Sample>)

@@ -1,0 +1,206 @@
+#include "ui/live_dashboard.h"
+
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "core/heading/angles.h"
+#include "ui/point_cloud_view.h"
+#include "ui/sample_math.h"
+#include "ui/time_chart.h"
+
+namespace magcal::ui {
+
+namespace {
+constexpr double kChartWindow = 60.0;   // s of history in the time charts
+constexpr double kPairTolerance = 0.1;  // s: a reference heading older than this is not compared
+}  // namespace
+
+LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent) {
+  view_ = new PointCloudView(this);
+  field_ = new TimeChart(tr("Field magnitude |B|"), tr("time (s)"), tr("|B| (uT)"), this);
+  dip_ = new TimeChart(tr("Dip angle"), tr("time (s)"), tr("dip (deg)"), this);
+  heading_ = new TimeChart(tr("Heading"), tr("time (s)"), tr("heading (deg)"), this);
+  error_ = new TimeChart(tr("Heading error (AHRS - reference)"), tr("time (s)"), tr("error (deg)"),
+                         this);
+  errorVsHeading_ = new TimeChart(tr("Heading error against heading"),
+                                  tr("reference heading (deg)"), tr("error (deg)"), this);
+  fieldSeries_ = field_->addSeries(tr("calibrated |B|"));
+  fieldExpected_ = field_->addSeries(tr("expected (WMM)"));
+  dipSeries_ = dip_->addSeries(tr("dip"));
+  dipExpected_ = dip_->addSeries(tr("expected (WMM)"));
+  headAhrs_ = heading_->addSeries(tr("AHRS (calibrated)"));
+  headRef_ = heading_->addSeries(tr("reference"));
+  errSeries_ = error_->addSeries(tr("error"));
+  errVsHead_ = errorVsHeading_->addSeries(tr("error"), true);
+  for (auto* c : {field_, dip_, heading_, error_}) c->setWindow(kChartWindow);
+  heading_->setFixedY(0, 360);
+  errorVsHeading_->setFixedX(0, 360);
+
+  tabs_ = new QTabWidget(this);
+  for (auto* c : {field_, dip_, heading_, error_}) c->setMinimumHeight(200);
+  auto* fieldTab = new QSplitter(Qt::Vertical);
+  fieldTab->addWidget(field_);
+  fieldTab->addWidget(dip_);
+  auto* headingTab = new QSplitter(Qt::Vertical);
+  headingTab->addWidget(heading_);
+  headingTab->addWidget(error_);
+  tabs_->addTab(fieldTab, tr("|B| and dip"));
+  tabs_->addTab(headingTab, tr("Heading"));
+  tabs_->addTab(errorVsHeading_, tr("Error vs heading"));
+
+  summary_ = new QLabel(this);
+  summary_->setTextFormat(Qt::RichText);
+  calibrationLabel_ = new QLabel(this);
+  calibrationLabel_->setWordWrap(true);
+  window_ = new QDoubleSpinBox(this);
+  window_->setRange(1, 3600);
+  window_->setValue(30);
+  window_->setSuffix(tr(" s"));
+  connect(window_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this](double v) { stats_.setWindow(v); });
+  // Error binned by reference heading: one column per 30 deg bin keeps the table short.
+  bins_ = new QTableWidget(3, LiveStatistics::kBins, this);
+  bins_->setVerticalHeaderLabels({tr("n"), tr("mean (deg)"), tr("RMS (deg)")});
+  QStringList headings;
+  for (int b = 0; b < LiveStatistics::kBins; ++b)
+    headings << QString::number(b * 30) + QChar(0x00B0);
+  bins_->setHorizontalHeaderLabels(headings);
+  bins_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  bins_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  bins_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  bins_->setFixedHeight(bins_->horizontalHeader()->sizeHint().height() +
+                        3 * bins_->verticalHeader()->defaultSectionSize() + 6);
+  bins_->setToolTip(tr("Heading error binned by reference heading (bin centres)"));
+
+  auto* statsBox = new QWidget(this);
+  auto* statsLayout = new QGridLayout(statsBox);
+  statsLayout->addWidget(new QLabel(tr("Statistics window"), statsBox), 0, 0);
+  statsLayout->addWidget(window_, 0, 1);
+  statsLayout->addWidget(summary_, 1, 0, 1, 2);
+  statsLayout->addWidget(calibrationLabel_, 2, 0, 1, 2);
+  statsLayout->addWidget(bins_, 3, 0, 1, 2);
+
+  statsBox->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+  auto* right = new QWidget;
+  auto* rightLayout = new QVBoxLayout(right);
+  rightLayout->setContentsMargins(0, 0, 0, 0);
+  rightLayout->addWidget(tabs_, 1);
+  rightLayout->addWidget(statsBox);
+  right->setMinimumWidth(520);
+  view_->setMinimumSize(420, 360);
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->addWidget(view_);
+  split->addWidget(right);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  split->setChildrenCollapsible(false);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(split);
+
+  auto* timer = new QTimer(this);
+  timer->setInterval(250);
+  connect(timer, &QTimer::timeout, this, &LiveDashboard::refreshStatistics);
+  timer->start();
+  setCalibration(calibration_, tr("none (identity)"));
+  view_->setCalibration(std::nullopt);  // nothing fitted yet: no ellipsoid to draw
+  refreshStatistics();
+}
+
+void LiveDashboard::setCalibration(const Calibration& calibration, const QString& source) {
+  calibration_ = calibration;
+  view_->setUnit(QString::fromStdString(calibration.unit));
+  view_->setCalibration(calibration);
+  const auto& b = calibration.hardIron;
+  calibrationLabel_->setText(tr("Calibration: %1. Hard iron (%2, %3, %4) %5, R = %6 %5")
+                                 .arg(source)
+                                 .arg(b.x(), 0, 'f', 2)
+                                 .arg(b.y(), 0, 'f', 2)
+                                 .arg(b.z(), 0, 'f', 2)
+                                 .arg(QString::fromStdString(calibration.unit))
+                                 .arg(calibration.fieldStrength, 0, 'f', 2));
+}
+
+void LiveDashboard::setExpectedField(const ExpectedField& field) { expected_ = field; }
+
+void LiveDashboard::clear() {
+  view_->clear();
+  for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->clearAll();
+  stats_.clear();
+  t0_ = -1.0;
+  ahrsCount_ = pairedCount_ = 0;
+}
+
+void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& samples) {
+  for (const auto& s : samples) {
+    if (t0_ < 0) t0_ = s.hostTime;
+    const double t = s.hostTime - t0_;
+    if (role == DeviceRole::Reference) {
+      if (auto h = reportedHeading(s)) {
+        lastRefHeading_ = h;
+        lastRefTime_ = s.hostTime;
+        heading_->append(headRef_, t, *h);
+      }
+      continue;
+    }
+    ++ahrsCount_;
+    if (s.mag) {
+      // The cloud keeps every sample; charts take every 2nd so 100 Hz stays cheap to draw.
+      view_->appendRaw(*s.mag);
+      view_->setCurrent(*s.mag);
+    }
+    if (++decimate_ % 2) continue;
+    if (auto f = fieldMagnitude(s, calibration_)) {
+      field_->append(fieldSeries_, t, *f);
+      field_->append(fieldExpected_, t, expected_.totalUt);
+    }
+    if (auto d = dipDeg(s, calibration_)) {
+      dip_->append(dipSeries_, t, *d);
+      dip_->append(dipExpected_, t, expected_.dipDeg);
+    }
+    std::optional<double> h = magneticHeading(s, calibration_);
+    if (h) h = heading::wrap360(*h + expected_.declinationDeg);
+    if (!h) h = reportedHeading(s);
+    if (!h) continue;
+    heading_->append(headAhrs_, t, *h);
+    if (lastRefHeading_ && std::abs(s.hostTime - lastRefTime_) < kPairTolerance) {
+      const double e = heading::wrap180(*h - *lastRefHeading_);
+      error_->append(errSeries_, t, e);
+      errorVsHeading_->append(errVsHead_, *lastRefHeading_, e);
+      stats_.add(t, *lastRefHeading_, e);
+      ++pairedCount_;
+    }
+  }
+}
+
+void LiveDashboard::refreshStatistics() {
+  const ErrorStats w = stats_.windowStats();
+  summary_->setText(
+      tr("<b>Heading error over the last %1 s</b>: mean %2 deg, RMS %3 deg, max %4 deg "
+         "(%5 paired samples)")
+          .arg(stats_.window(), 0, 'f', 0)
+          .arg(w.mean, 0, 'f', 2)
+          .arg(w.rms, 0, 'f', 2)
+          .arg(w.maxAbs, 0, 'f', 2)
+          .arg(w.count));
+  for (int b = 0; b < LiveStatistics::kBins; ++b) {
+    const ErrorStats s = stats_.binStats(b);
+    auto set = [&](int col, const QString& text) {
+      auto* item = bins_->item(col - 1, b);
+      if (!item) bins_->setItem(col - 1, b, item = new QTableWidgetItem);
+      item->setText(text);
+    };
+    set(1, QString::number(s.count));
+    set(2, s.count ? QString::number(s.mean, 'f', 2) : QStringLiteral("-"));
+    set(3, s.count ? QString::number(s.rms, 'f', 2) : QStringLiteral("-"));
+  }
+}
+
+}  // namespace magcal::ui

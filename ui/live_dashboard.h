@@ -1,0 +1,72 @@
+#pragma once
+// The field engineers' dashboard (and the main window's centre): both streams with the current
+// calibration applied, the 3-D cloud, heading and heading error live, running statistics over a
+// window, error binned by heading, |B| and dip against the world magnetic model.
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "core/calibration/calibration.h"
+#include "core/common/sample.h"
+#include "ui/device_panel.h"
+#include "ui/live_statistics.h"
+
+class QLabel;
+class QTableWidget;
+class QTabWidget;
+class QDoubleSpinBox;
+
+namespace magcal::ui {
+
+class PointCloudView;
+class TimeChart;
+
+struct ExpectedField {
+  double totalUt = 50.0;      ///< |B| from WMM at the site
+  double dipDeg = 60.0;       ///< inclination
+  double declinationDeg = 0;  ///< added to magnetic heading to compare with a true-north reference
+};
+
+class LiveDashboard : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LiveDashboard(QWidget* parent = nullptr);
+
+  void setCalibration(const Calibration& calibration, const QString& source);
+  [[nodiscard]] const Calibration& calibration() const { return calibration_; }
+  void setExpectedField(const ExpectedField& field);
+  void clear();
+
+  [[nodiscard]] PointCloudView* view() const { return view_; }
+  [[nodiscard]] const LiveStatistics& statistics() const { return stats_; }
+  [[nodiscard]] std::size_t ahrsSamples() const { return ahrsCount_; }
+  [[nodiscard]] std::size_t pairedSamples() const { return pairedCount_; }
+
+ public slots:
+  void addSamples(magcal::ui::DeviceRole role, const std::vector<magcal::Sample>& samples);
+
+ private:
+  void refreshStatistics();
+  PointCloudView* view_;
+  TimeChart* field_;
+  TimeChart* dip_;
+  TimeChart* heading_;
+  TimeChart* error_;
+  TimeChart* errorVsHeading_;
+  QTabWidget* tabs_;
+  QLabel* summary_;
+  QLabel* calibrationLabel_;
+  QTableWidget* bins_;
+  QDoubleSpinBox* window_;
+  int fieldSeries_, fieldExpected_, dipSeries_, dipExpected_, headAhrs_, headRef_, errSeries_,
+      errVsHead_;
+  Calibration calibration_;
+  ExpectedField expected_;
+  LiveStatistics stats_;
+  std::optional<double> lastRefHeading_;
+  double lastRefTime_ = -1e9;
+  double t0_ = -1.0;
+  std::size_t ahrsCount_ = 0, pairedCount_ = 0, decimate_ = 0;
+};
+
+}  // namespace magcal::ui

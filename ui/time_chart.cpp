@@ -1,0 +1,136 @@
+#include "ui/time_chart.h"
+
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+#include <algorithm>
+#include <limits>
+
+namespace magcal::ui {
+
+using namespace QtCharts;
+
+TimeChart::TimeChart(const QString& title, const QString& xTitle, const QString& yTitle,
+                     QWidget* parent)
+    : QWidget(parent),
+      chart_(new QChart),
+      view_(new QChartView(chart_, this)),
+      axisX_(new QValueAxis),
+      axisY_(new QValueAxis),
+      timer_(new QTimer(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(view_);
+  view_->setRenderHint(QPainter::Antialiasing);
+  chart_->addAxis(axisX_, Qt::AlignBottom);
+  chart_->addAxis(axisY_, Qt::AlignLeft);
+  chart_->setMargins(QMargins(4, 4, 4, 4));
+  chart_->legend()->setAlignment(Qt::AlignTop);
+  axisX_->setLabelFormat(QStringLiteral("%.4g"));
+  axisY_->setLabelFormat(QStringLiteral("%.4g"));
+  setTitles(title, xTitle, yTitle);
+  setMinimumSize(260, 180);
+  timer_->setInterval(50);
+  connect(timer_, &QTimer::timeout, this, &TimeChart::flush);
+  timer_->start();
+}
+
+void TimeChart::setTitles(const QString& title, const QString& xTitle, const QString& yTitle) {
+  chart_->setTitle(title);
+  axisX_->setTitleText(xTitle);
+  axisY_->setTitleText(yTitle);
+}
+
+int TimeChart::addSeries(const QString& name, bool scatter) {
+  Series s;
+  if (scatter) {
+    auto* sc = new QScatterSeries;
+    sc->setMarkerSize(5.0);
+    sc->setBorderColor(Qt::transparent);
+    s.xy = sc;
+  } else {
+    s.xy = new QLineSeries;
+  }
+  s.xy->setName(name);
+  s.xy->setUseOpenGL(false);
+  chart_->addSeries(s.xy);
+  s.xy->attachAxis(axisX_);
+  s.xy->attachAxis(axisY_);
+  series_.push_back(s);
+  return series_.size() - 1;
+}
+
+void TimeChart::append(int series, double x, double y) {
+  auto& s = series_[series];
+  s.points.push_back(QPointF(x, y));
+  if (window_ > 0.0) {
+    // Drop what left the window, in chunks so the vector is not shifted per sample.
+    const double cut = x - window_;
+    if (!s.points.isEmpty() && s.points.front().x() < cut - window_ * 0.25) {
+      auto first = std::lower_bound(s.points.begin(), s.points.end(), cut,
+                                    [](const QPointF& p, double v) { return p.x() < v; });
+      s.points.erase(s.points.begin(), first);
+    }
+  }
+  s.dirty = true;
+}
+
+void TimeChart::setPoints(int series, const QVector<QPointF>& points) {
+  series_[series].points = points;
+  series_[series].dirty = true;
+  flush();
+}
+
+void TimeChart::clearAll() {
+  for (auto& s : series_) {
+    s.points.clear();
+    s.dirty = true;
+  }
+  flush();
+}
+
+void TimeChart::setFixedX(double minimum, double maximum) {
+  fixedX_ = true;
+  axisX_->setRange(minimum, maximum);
+}
+
+void TimeChart::setFixedY(double minimum, double maximum) {
+  fixedY_ = true;
+  axisY_->setRange(minimum, maximum);
+}
+
+int TimeChart::pointCount(int series) const { return series_[series].points.size(); }
+
+void TimeChart::flush() {
+  bool any = false;
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for (auto& s : series_) {
+    if (s.dirty) {
+      s.xy->replace(s.points);
+      s.dirty = false;
+      any = true;
+    }
+    for (const auto& p : s.points) {
+      xmin = std::min(xmin, p.x());
+      xmax = std::max(xmax, p.x());
+      ymin = std::min(ymin, p.y());
+      ymax = std::max(ymax, p.y());
+    }
+  }
+  if (!any || !(xmin <= xmax)) return;
+  if (!fixedX_) {
+    if (window_ > 0.0) xmin = std::max(xmin, xmax - window_);
+    axisX_->setRange(xmin, xmax > xmin ? xmax : xmin + 1.0);
+  }
+  if (!fixedY_) {
+    const double pad = std::max(1e-6, (ymax - ymin) * 0.08);
+    axisY_->setRange(ymin - pad, ymax + pad);
+    axisY_->applyNiceNumbers();
+  }
+}
+
+}  // namespace magcal::ui

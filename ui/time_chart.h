@@ -1,0 +1,56 @@
+#pragma once
+// A Qt Charts line chart with titled axes in real units and a rolling time window, for |B|,
+// heading, heading error and dip. Points are buffered and handed to the series at most 20 times
+// a second, so a 100 Hz stream does not re-layout the chart per sample.
+#include <QPointF>
+#include <QString>
+#include <QVector>
+#include <QWidget>
+
+class QTimer;
+namespace QtCharts {
+class QChart;
+class QChartView;
+class QXYSeries;
+class QValueAxis;
+}  // namespace QtCharts
+
+namespace magcal::ui {
+
+class TimeChart : public QWidget {
+  Q_OBJECT
+ public:
+  TimeChart(const QString& title, const QString& xTitle, const QString& yTitle,
+            QWidget* parent = nullptr);
+
+  /// Adds a series; returns its index. Scatter series suit "error against heading".
+  int addSeries(const QString& name, bool scatter = false);
+  void append(int series, double x, double y);
+  void setPoints(int series, const QVector<QPointF>& points);
+  void clearAll();
+  /// Rolling window on x (seconds); 0 shows everything.
+  void setWindow(double width) { window_ = width; }
+  void setFixedX(double minimum, double maximum);
+  void setFixedY(double minimum, double maximum);
+  void setTitles(const QString& title, const QString& xTitle, const QString& yTitle);
+  [[nodiscard]] int pointCount(int series) const;
+  [[nodiscard]] QtCharts::QChart* chart() const { return chart_; }
+
+ private:
+  void flush();
+  struct Series {
+    QtCharts::QXYSeries* xy = nullptr;  // line or scatter
+    QVector<QPointF> points;
+    bool dirty = false;
+  };
+  QtCharts::QChart* chart_;
+  QtCharts::QChartView* view_;
+  QtCharts::QValueAxis* axisX_;
+  QtCharts::QValueAxis* axisY_;
+  QVector<Series> series_;
+  QTimer* timer_;
+  double window_ = 0.0;
+  bool fixedX_ = false, fixedY_ = false;
+};
+
+}  // namespace magcal::ui
