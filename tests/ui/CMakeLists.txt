@@ -1,15 +1,15 @@
-#tests / ui : QTest programs, one per ui_* _test.cpp, run under Xvfb by./ magcal.sh test.
-#Screenshots go to $MAGCAL_TEST_OUTPUT(or a temporary folder).
-file(GLOB ui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR} / ui_ * _test.cpp)
-    foreach (source ${ui_tests}) get_filename_component(name ${source} NAME_WE)
-        add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR} / ui_test_support.cpp)
-            set_target_properties(${name} PROPERTIES AUTOMOC ON) target_include_directories(${
-                name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-                target_link_libraries(${name} PRIVATE magcal_ui Qt5::Test ${VTK_LIBRARIES})
-                    vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
-                        target_compile_definitions(${name} PRIVATE MAGCAL_TEST_DATA_DIR =
-                                                       "${MAGCAL_TEST_DATA_DIR}" MAGCAL_BIN_DIR =
-                                                           "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-                            add_test(NAME ${name} COMMAND ${name})
-                                set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS gui)
-                                    endforeach()
+# tests/ui: QTest programs, one per ui_*_test.cpp, run under Xvfb by ./magcal.sh test.
+# Screenshots go to $MAGCAL_TEST_OUTPUT (or a temporary folder).
+file(GLOB ui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui_*_test.cpp)
+foreach(source ${ui_tests})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/ui_test_support.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE magcal_ui Qt5::Test ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    MAGCAL_TEST_DATA_DIR="${MAGCAL_TEST_DATA_DIR}" MAGCAL_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS gui)
+endforeach()
