@@ -27,6 +27,8 @@ struct HeadingRecording {
 };
 
 struct HeadingDataOptions {
+  /// Recordings are processed whole, so the filter runs as a smoother; walking is the paper's case.
+  HeadingDataOptions() : ekf(heading::EkfOptions::walking()) { ekf.smooth = true; }
   heading::EkfOptions ekf;
   heading::AlignmentOptions alignment;
   bool alignTime = true;  ///< false: use fixedOffsetS

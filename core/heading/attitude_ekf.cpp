@@ -95,7 +95,9 @@ EkfStep AttitudeEkf::update(double dt, const Eigen::Vector3d& gyr, const Eigen::
     const Eigen::Vector3d predicted = rt * fw;
     Eigen::Matrix<double, 3, 6> h = Eigen::Matrix<double, 3, 6>::Zero();
     h.block<3, 3>(0, 0) = rt * skew(fw);
-    const double s2 = std::pow(opt_.accNoise / opt_.gravity, 2);
+    const double rate =
+        opt_.turnRate > 0 ? std::abs((q_ * (gyr - bias_)).z()) / opt_.turnRate : 0.0;
+    const double s2 = std::pow(opt_.accNoise / opt_.gravity, 2) * (1.0 + rate * rate * rate * rate);
     const Eigen::Matrix3d s = h * p_ * h.transpose() + s2 * Eigen::Matrix3d::Identity();
     const Eigen::Matrix<double, 6, 3> k = p_ * h.transpose() * s.inverse();
     applyCorrection(k * (acc / an - predicted));
@@ -106,15 +108,24 @@ EkfStep AttitudeEkf::update(double dt, const Eigen::Vector3d& gyr, const Eigen::
   // Field: a heading measurement with the filter's own tilt, so the field never tilts the estimate.
   if (mag) {
     if (magAcceptable(*mag)) {
-      const double measured = magneticHeadingDeg(*mag, tiltOf(q_));
-      const double innovation = wrap180(measured - headingDeg()) * kRadPerDeg;
+      // Azimuth of the field's horizontal part in the world frame: zero when the heading is right.
+      // Unlike a tilt-compensated heading from Euler angles this holds at any attitude.
+      const Eigen::Vector3d world = q_ * *mag;
+      const double innovation = -std::atan2(world.y(), world.x());
       Eigen::Matrix<double, 1, 6> h = Eigen::Matrix<double, 1, 6>::Zero();
       h(0, 2) = 1.0;  // a rotation about world down adds to the heading one to one
       const double r = std::pow(opt_.magHeadingNoiseDeg * kRadPerDeg, 2);
       const double s = (h * p_ * h.transpose())(0, 0) + r;
-      const Eigen::Matrix<double, 6, 1> k = p_ * h.transpose() / s;
+      Eigen::Matrix<double, 6, 1> k = p_ * h.transpose() / s;
+      // A disturbed field is a heading error that persists for seconds: let it move only the
+      // heading and the bias about world down, never roll, pitch or the horizontal bias that
+      // holds them (suboptimal gain, hence the Joseph form below).
+      const Eigen::Vector3d down = q_.conjugate() * Eigen::Vector3d::UnitZ();
+      k(0) = k(1) = 0;
+      k.tail<3>() = down * down.dot(k.tail<3>());
       applyCorrection(k * innovation);
-      p_ = (Eigen::Matrix<double, 6, 6>::Identity() - k * h) * p_;
+      const Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Identity() - k * h;
+      p_ = a * p_ * a.transpose() + k * r * k.transpose();
       step.magUsed = true;
     } else {
       step.magRejected = true;
@@ -124,33 +135,82 @@ EkfStep AttitudeEkf::update(double dt, const Eigen::Vector3d& gyr, const Eigen::
   return step;
 }
 
+namespace {
+
+struct Pass {
+  std::vector<Eigen::Quaterniond> q;
+  std::vector<Eigen::Vector3d> var;  // world-frame attitude variances
+  int magRejected = 0;
+};
+
+// One filter pass over the samples in `order` (forward or reversed; reversed time negates rates).
+Pass runPass(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+             const std::vector<Eigen::Vector3d>& acc, const std::vector<Eigen::Vector3d>& mag,
+             const EkfOptions& options, int initSamples, bool backwards) {
+  const std::size_t n = t.size();
+  auto at = [&](std::size_t k) { return backwards ? n - 1 - k : k; };
+  const bool haveMag = mag.size() == n;
+  const std::size_t m = std::min<std::size_t>(std::max(initSamples, 1), n);
+  Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::UnitX();
+  for (std::size_t k = 0; k < m; ++k) a0 += acc[at(k)] / double(m);
+  if (haveMag) {
+    m0.setZero();
+    for (std::size_t k = 0; k < m; ++k) m0 += mag[at(k)] / double(m);
+  }
+  AttitudeEkf ekf(options);
+  ekf.initialize(a0, m0);
+  Pass pass;
+  pass.q.resize(n);
+  pass.var.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = at(k);
+    double dt = 0.0;
+    Eigen::Vector3d w = gyr[i];
+    if (k > 0) {
+      // The gyro sample at i covers the interval ending at i; backwards, that interval ends at the
+      // previous index, so the rate of the sample visited before is used, negated.
+      dt = std::abs(t[i] - t[at(k - 1)]);
+      if (backwards) w = -gyr[at(k - 1)];
+    }
+    std::optional<Eigen::Vector3d> field;
+    if (haveMag && mag[i].allFinite()) field = mag[i];
+    const EkfStep s = ekf.update(dt, w, acc[i], field);
+    pass.magRejected += s.magRejected ? 1 : 0;
+    pass.q[i] = ekf.attitude();
+    pass.var[i] = ekf.covariance().diagonal().head<3>();
+  }
+  return pass;
+}
+
+Eigen::Vector3d rotationVectorOf(const Eigen::Quaterniond& q) {
+  const Eigen::AngleAxisd aa(q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q);
+  return aa.axis() * aa.angle();
+}
+
+}  // namespace
+
 EkfTrack runEkf(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
                 const std::vector<Eigen::Vector3d>& acc, const std::vector<Eigen::Vector3d>& mag,
                 const EkfOptions& options, int initSamples) {
   EkfTrack track;
   const std::size_t n = t.size();
   if (n == 0) return track;
-  const bool haveMag = mag.size() == n;
-  const std::size_t m = std::min<std::size_t>(std::max(initSamples, 1), n);
-  Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::UnitX();
-  for (std::size_t i = 0; i < m; ++i) a0 += acc[i] / double(m);
-  if (haveMag) {
-    m0.setZero();
-    for (std::size_t i = 0; i < m; ++i) m0 += mag[i] / double(m);
+  Pass forward = runPass(t, gyr, acc, mag, options, initSamples, false);
+  track.magRejected = forward.magRejected;
+  if (options.smooth && n > 1) {
+    const Pass backward = runPass(t, gyr, acc, mag, options, initSamples, true);
+    for (std::size_t i = 0; i < n; ++i) {
+      // Two-filter combination per world axis: move from the forward estimate towards the
+      // backward one in proportion to the forward variance.
+      const Eigen::Vector3d d = rotationVectorOf(backward.q[i] * forward.q[i].conjugate());
+      const Eigen::Vector3d w = forward.var[i].cwiseQuotient(forward.var[i] + backward.var[i]);
+      forward.q[i] = (rotationVector(w.cwiseProduct(d)) * forward.q[i]).normalized();
+    }
   }
-  AttitudeEkf ekf(options);
-  ekf.initialize(a0, m0);
-  track.attitude.reserve(n);
-  track.headingDeg.reserve(n);
-  track.tilt.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dt = i == 0 ? 0.0 : t[i] - t[i - 1];
-    const EkfStep s = ekf.update(dt, gyr[i], acc[i],
-                                 haveMag ? std::optional<Eigen::Vector3d>(mag[i]) : std::nullopt);
-    track.magRejected += s.magRejected ? 1 : 0;
-    track.attitude.push_back(ekf.attitude());
-    track.headingDeg.push_back(ekf.headingDeg());
-    track.tilt.push_back(ekf.tilt());
+  track.attitude = forward.q;
+  for (const auto& q : track.attitude) {
+    track.headingDeg.push_back(headingDeg(q));
+    track.tilt.push_back(tiltOf(q));
   }
   return track;
 }

@@ -19,12 +19,15 @@
 namespace magcal::heading {
 
 struct EkfOptions {
-  double gyroNoise = 0.003;         ///< rad/s/sqrt(Hz), angle random walk density
-  double gyroBiasWalk = 2e-5;       ///< rad/s^2/sqrt(Hz), bias random walk density
-  double initialBiasSigma = 0.02;   ///< rad/s
-  double accNoise = 0.6;            ///< m/s^2, includes the motion accelerations of a walker
-  double accRejection = 2.0;        ///< m/s^2: ignore the accelerometer when ||a| - g| exceeds this
-  double magHeadingNoiseDeg = 4.0;  ///< sigma of one tilt-compensated magnetic heading
+  double gyroNoise = 0.005;        ///< rad/s/sqrt(Hz), angle random walk density
+  double gyroBiasWalk = 2e-5;      ///< rad/s^2/sqrt(Hz), bias random walk density
+  double initialBiasSigma = 0.02;  ///< rad/s
+  double accNoise = 0.3;      ///< m/s^2, sensor noise plus the motion accelerations not modelled
+  double accRejection = 2.0;  ///< m/s^2: ignore the accelerometer when ||a| - g| exceeds this
+  /// rad/s: above this heading rate the accelerometer noise grows with the rate^4, because turning
+  /// while moving carries centripetal acceleration that |a| alone does not reveal. 0 = off.
+  double turnRate = 0.0;
+  double magHeadingNoiseDeg = 6.0;  ///< sigma of one field heading measurement
   double gravity = 9.81;
   /// Expected |B| (unit of the field given) and dip (deg, positive down); learned from the first
   /// `learnSamples` field samples when empty.
@@ -33,6 +36,21 @@ struct EkfOptions {
   int learnSamples = 50;
   double fieldTolerance = 0.10;  ///< relative |B| deviation beyond which a field sample is rejected
   double dipToleranceDeg = 5.0;  ///< dip deviation beyond which a field sample is rejected
+  /// runEkf only: also run the filter backwards in time and combine both passes weighted by their
+  /// covariances (two-filter smoother). For recordings, not for live use.
+  bool smooth = false;
+
+  /// Defaults suit a unit rotated by hand without translation (BROAD's trials). A walker adds step
+  /// and centripetal accelerations and carries soft iron whose heading error lasts seconds: trust
+  /// the gyro more, the accelerometer and the field less, and gate the accelerometer in turns.
+  [[nodiscard]] static EkfOptions walking() {
+    EkfOptions o;
+    o.gyroNoise = 0.001;
+    o.accNoise = 1.5;
+    o.turnRate = 0.1;
+    o.magHeadingNoiseDeg = 20.0;
+    return o;
+  }
 };
 
 /// What one filter step did, for live views and for the rejection statistics.
@@ -85,7 +103,8 @@ struct EkfTrack {
 };
 
 /// Runs the filter over a recording (times in s; mag may be empty for a 6-axis run). The filter is
-/// initialized from the mean of the first `initSamples` accelerometer and field readings.
+/// initialized from the mean of the first `initSamples` accelerometer and field readings. With
+/// options.smooth, a backward pass from the end is combined with the forward one.
 [[nodiscard]] EkfTrack runEkf(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
                               const std::vector<Eigen::Vector3d>& acc,
                               const std::vector<Eigen::Vector3d>& mag, const EkfOptions& options,
