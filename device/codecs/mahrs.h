@@ -20,6 +20,7 @@ constexpr std::size_t kTrailerSize = 4;  ///< CRC-32
 class MahrsDecoder : public Decoder {
  public:
   [[nodiscard]] std::string_view protocol() const override { return "mahrs"; }
+  using Decoder::feed;
   void feed(const std::uint8_t* data, std::size_t size, double hostTime) override;
   void finish() override;
   void reset() override { framer_.clear(); }

@@ -20,6 +20,7 @@ constexpr std::size_t kMaxLine = 256;
 class MotionCalDecoder : public Decoder {
  public:
   [[nodiscard]] std::string_view protocol() const override { return "motioncal"; }
+  using Decoder::feed;
   void feed(const std::uint8_t* data, std::size_t size, double hostTime) override;
   void finish() override;
   void reset() override;

@@ -17,6 +17,7 @@ constexpr std::size_t kMaxSentence = 130;  ///< gpsd's tolerance; the standard s
 class NmeaDecoder : public Decoder {
  public:
   [[nodiscard]] std::string_view protocol() const override { return "nmea"; }
+  using Decoder::feed;
   void feed(const std::uint8_t* data, std::size_t size, double hostTime) override;
   void finish() override;
   void reset() override;

@@ -19,6 +19,7 @@ constexpr std::size_t kMaxPayload = 8185;  ///< XS_MAXDATALEN
 class XsensDecoder : public Decoder {
  public:
   [[nodiscard]] std::string_view protocol() const override { return "xsens"; }
+  using Decoder::feed;
   void feed(const std::uint8_t* data, std::size_t size, double hostTime) override;
   void finish() override;
   void reset() override { framer_.clear(); }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "device/codecs/xsens.h"
+#include "device/codecs/xsens_config.h"
 #include "tests/device/codec_test_util.h"
 
 namespace magcal::codec::xsens {
@@ -253,6 +254,97 @@ TEST(XsensCodec, OversizedPayloadIsRefused) {
 TEST(XsensCodec, FactoryMakesEveryProtocol) {
   for (const auto& name : decoderProtocols()) EXPECT_EQ(makeDecoder(name)->protocol(), name);
   EXPECT_THROW((void)makeDecoder("ubx"), InputError);
+}
+
+// A scripted device: answers each request the way an MTi does, through the real codec both ways.
+struct FakeMti {
+  std::vector<OutputConfig> applyAs;  // what the device claims it applied (empty: as asked)
+  std::optional<std::uint8_t> errorOnSetOutput;
+  XsensDecoder fromHost;
+  std::vector<std::uint8_t> answer(const std::vector<std::uint8_t>& request) {
+    fromHost.feed(request, 0.0);
+    std::vector<std::uint8_t> out = encodeMtData2(DataPacket{});  // a frame still in flight
+    for (const auto& any : fromHost.takeMessages()) {
+      const auto& m = std::get<Message>(any);
+      std::vector<std::uint8_t> reply;
+      if (m.mid == mid::GoToConfig) reply = encodeMessage(mid::GoToConfigAck);
+      if (m.mid == mid::ReqDID) reply = encodeDeviceId(0x03880123);
+      if (m.mid == mid::SetOutputConfiguration) {
+        reply = errorOnSetOutput
+                    ? encodeError(*errorOnSetOutput)
+                    : encodeOutputConfigurationAck(applyAs.empty() ? m.outputConfig : applyAs);
+      }
+      if (m.mid == mid::GoToMeasurement) reply = encodeMessage(mid::GoToMeasurementAck);
+      out.insert(out.end(), reply.begin(), reply.end());
+    }
+    return out;
+  }
+};
+
+void runExchange(ConfigExchange& x, FakeMti& device) {
+  XsensDecoder fromDevice;
+  auto send = x.start();
+  for (int round = 0; round < 10 && !send.empty(); ++round) {
+    fromDevice.feed(device.answer(send), 0.0);
+    send.clear();
+    for (const auto& any : fromDevice.takeMessages()) {
+      auto next = x.onMessage(std::get<Message>(any));
+      send.insert(send.end(), next.begin(), next.end());
+    }
+  }
+}
+
+const std::vector<OutputConfig> kWanted{{0x1020, 0xFFFF}, {0x2030, 100}, {0xC020, 100}};
+
+TEST(XsensConfigExchange, CompletesAgainstAnAgreeingDevice) {
+  ConfigExchange x(kWanted);
+  FakeMti device;
+  runExchange(x, device);
+  EXPECT_TRUE(x.done()) << x.error();
+  EXPECT_EQ(x.deviceId().value(), 0x03880123u);
+  EXPECT_EQ(x.applied(), kWanted);
+}
+
+TEST(XsensConfigExchange, FailsWhenTheAckDiffersFromTheRequest) {
+  ConfigExchange x(kWanted);
+  FakeMti device;
+  device.applyAs = {{0x1020, 0xFFFF}, {0x2030, 50}, {0xC020, 100}};
+  runExchange(x, device);
+  EXPECT_TRUE(x.failed());
+  EXPECT_EQ(x.error(),
+            "SetOutputConfiguration: device applied a different configuration: XDI 0x2030 "
+            "requested at 100 Hz, device applied 50 Hz");
+}
+
+TEST(XsensConfigExchange, SurfacesDeviceErrorsAndTimesOut) {
+  ConfigExchange x(kWanted);
+  FakeMti device;
+  device.errorOnSetOutput = 33;
+  runExchange(x, device);
+  EXPECT_TRUE(x.failed());
+  EXPECT_EQ(x.error(), "SetOutputConfiguration: device error 33 (invalid parameter)");
+
+  ConfigExchange silent(kWanted, 2);
+  EXPECT_EQ(silent.start(), encodeGoToConfig());
+  EXPECT_EQ(silent.onTimeout(), encodeGoToConfig());
+  EXPECT_EQ(silent.onTimeout(), encodeGoToConfig());
+  EXPECT_TRUE(silent.onTimeout().empty());
+  EXPECT_EQ(silent.error(), "GoToConfig: no answer after 3 tries");
+}
+
+TEST(XsensConfigExchange, WakeUpIsAnsweredAndRestarts) {
+  ConfigExchange x(kWanted);
+  (void)x.start();
+  Message ack;
+  ack.mid = mid::GoToConfigAck;
+  EXPECT_EQ(x.onMessage(ack), encodeReqDID());
+  Message wake;
+  wake.mid = mid::WakeUp;
+  auto expected = encodeWakeUpAck();
+  const auto again = encodeGoToConfig();
+  expected.insert(expected.end(), again.begin(), again.end());
+  EXPECT_EQ(x.onMessage(wake), expected);
+  EXPECT_EQ(x.step(), ConfigExchange::Step::GoToConfig);
 }
 
 }  // namespace
