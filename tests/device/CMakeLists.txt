@@ -13,10 +13,14 @@ endif()
 # libFuzzer targets are built by clang in their own tree (./magcal.sh: build-fuzz/bin, exported as
 # MAGCAL_FUZZ_DIR). Each runs for a bounded time; skipped (77) when the binary is not there.
 set(MAGCAL_FUZZ_DEFAULT_DIR ${CMAKE_BINARY_DIR}-fuzz/bin)
+# Seeds (the worked frames) are copied to a scratch corpus so the source tree is never written.
 foreach(codec xsens motioncal nmea mahrs)
+  set(seeds ${PROJECT_SOURCE_DIR}/device/fuzz/seeds/${codec})
   add_test(NAME device_fuzz_${codec}
     COMMAND sh -c "d=\${MAGCAL_FUZZ_DIR:-${MAGCAL_FUZZ_DEFAULT_DIR}}; f=\"$d/fuzz_${codec}\"; \
 [ -x \"$f\" ] || { echo \"no $f: fuzzer not built\"; exit 77; }; \
-exec \"$f\" -max_total_time=20 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1")
+t=$(mktemp -d) && cp ${seeds}/* \"$t\"/ && \
+\"$f\" \"$t\" -max_total_time=20 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1; \
+rc=$?; rm -rf \"$t\"; exit $rc")
   set_tests_properties(device_fuzz_${codec} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()

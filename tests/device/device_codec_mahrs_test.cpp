@@ -2,6 +2,9 @@
 // survives.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "device/codecs/crc.h"
 #include "device/codecs/mahrs.h"
 #include "tests/device/codec_test_util.h"
@@ -217,6 +220,32 @@ TEST(MahrsCodec, SyncInsideGarbageDoesNotStallTheStream) {
   MahrsDecoder d;
   feedAll(d, stream);
   EXPECT_EQ(d.takeSamples().size(), 1u);  // without finish()
+}
+
+// The fuzz seeds were written by an independent Python encoder (struct + zlib.crc32) from
+// docs/protocol.md; decoding them here cross-checks the byte layout and both CRCs.
+TEST(MahrsCodec, IndependentlyEncodedFramesDecode) {
+  const std::string dir = std::string(MAGCAL_TEST_DATA_DIR) + "/../../device/fuzz/seeds/mahrs/";
+  auto read = [&](const std::string& name) {
+    std::ifstream in(dir + name, std::ios::binary);
+    EXPECT_TRUE(in) << dir + name;
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+  };
+  MahrsDecoder d;
+  feedAll(d, read("sensor"));
+  const auto samples = d.takeSamples();
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(*samples[0].counter, 7u);
+  EXPECT_FLOAT_EQ(static_cast<float>(samples[0].mag->y()), -3.25f);
+  EXPECT_EQ(*samples[0].status, 0x13u);
+  feedAll(d, read("transaction"));
+  const auto messages = d.takeMessages();
+  ASSERT_EQ(messages.size(), 12u);
+  EXPECT_EQ(d.stats().checksumErrors + d.stats().malformed + d.stats().skippedBytes, 0u);
+  const auto& nack = std::get<Nack>(std::get<Message>(messages[11]).body);
+  EXPECT_EQ(nack.code, ErrorCode::CrcMismatch);
+  EXPECT_EQ(nack.reason, "crc");
+  EXPECT_EQ(std::get<DeviceInfo>(std::get<Message>(messages[1]).body).model, "MAHRS-9");
 }
 
 }  // namespace
