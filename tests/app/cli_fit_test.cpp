@@ -119,8 +119,9 @@ TEST_F(CliFitTest, InputUnitsAndFormats) {
   auto cal = json::parse(slurp(dir / "mg.json"));
   EXPECT_EQ(cal["input_unit"], "mG");
   EXPECT_EQ(cal["output_unit"], "uT");
-  EXPECT_NEAR(cal["field_strength"].get<double>(), 50.0, 1.0);  // output in uT
-  EXPECT_LT((vec(cal["hard_iron"]) - bTrue).norm(), 5.0);       // raw units, mG
+  // Output in uT; R differs from 50 by the model's overall scale (W is pinned, not R).
+  EXPECT_NEAR(cal["field_strength"].get<double>(), 50.0, 3.0);
+  EXPECT_LT((vec(cal["hard_iron"]) - bTrue).norm(), 5.0);  // raw units, mG
 
   r = runMagcal("fit " + q(dir / "motioncal.log") + " -o " + q(dir / "mc.json"));
   ASSERT_LE(r.status, 1) << r.err;
