@@ -93,6 +93,21 @@ TEST_F(CliFitTest, RecoversTheSimulatedTruthThroughFiles) {
   EXPECT_EQ(json::parse(j.out)["hard_iron"], json::parse(slurp(dir / "cal2.json"))["hard_iron"]);
 }
 
+TEST_F(CliFitTest, RobustOptionSurvivesOutliers) {
+  ASSERT_EQ(runMagcal("simulate --scenario tumble --samples 1000 --seed 8 --outliers 0.05 -o " +
+                      q(dir / "d.csv") + " --truth " + q(dir / "t.json"))
+                .status,
+            0);
+  const auto r =
+      runMagcal("fit " + q(dir / "d.csv") + " --robust --model full -o " + q(dir / "cal.json"));
+  ASSERT_LE(r.status, 1) << r.err;
+  const auto cal = json::parse(slurp(dir / "cal.json"));
+  EXPECT_TRUE(cal["robust"].get<bool>());
+  EXPECT_GT(cal["solver"]["outliers_downweighted"].get<int>(), 20);
+  const Eigen::Vector3d bTrue = vec(json::parse(slurp(dir / "t.json"))["calibration"]["hard_iron"]);
+  EXPECT_LT((vec(cal["hard_iron"]) - bTrue).norm(), 0.3);  // 30 uT outliers on 5 % of samples
+}
+
 TEST_F(CliFitTest, InputUnitsAndFormats) {
   // Magneto "x y z" text and a MotionCal Raw: log of the same simulated session in mG.
   magcal::sim::ScenarioOptions s;
