@@ -80,6 +80,19 @@ TEST(MahrsCodec, SensorFrameLayoutAndSample) {
   EXPECT_TRUE(d.takeMessages().empty());  // sensor Messages only on request
 }
 
+TEST(MahrsCodec, CounterGapsAndRestartsAreTold) {
+  MahrsDecoder d;
+  for (std::uint32_t c : {10u, 11u, 12u, 15u, 16u, 16u, 0u, 1u}) {
+    SensorFrame f;
+    f.counter = c;
+    feedAll(d, encode(f, 0));
+  }
+  // 12 -> 15 loses two frames; the repeat of 16 and the restart at 0 lose none.
+  EXPECT_EQ(d.stats().counterGaps, 1u);
+  EXPECT_EQ(d.stats().lostFrames, 2u);
+  EXPECT_EQ(d.stats().samples, 8u);
+}
+
 TEST(MahrsCodec, EveryBodyRoundTrips) {
   DeviceInfo info;
   info.model = "MAHRS-9";
