@@ -1,5 +1,6 @@
 // Decoding throughput of every codec on a realistic stream (goal: >= 50 MB/s on one core each),
-// fed in 4 KiB chunks as a reader thread would, plus resynchronisation speed on pure noise.
+// fed in 4 KiB and 64-byte chunks as a reader thread would, plus resynchronisation speed on pure
+// noise.
 #include <benchmark/benchmark.h>
 
 #include <functional>
@@ -31,7 +32,8 @@ void run(benchmark::State& state, Decoder& d, const std::vector<std::uint8_t>& s
   std::size_t samples = 0, messages = 0;
   d.setSampleHandler([&](const magcal::Sample&) { ++samples; });
   d.setMessageHandler([&](const Message&) { ++messages; });
-  constexpr std::size_t kChunk = 4096;
+  // Chunk size is the benchmark argument: 4096 (a busy reader) or 64 (one small serial read).
+  const auto kChunk = static_cast<std::size_t>(state.range(0));
   for (auto _ : state) {
     for (std::size_t pos = 0; pos < stream.size(); pos += kChunk)
       d.feed(stream.data() + pos, std::min(kChunk, stream.size() - pos), 0.0);
@@ -58,7 +60,7 @@ void BM_XsensDecode(benchmark::State& state) {
   xsens::XsensDecoder d;
   run(state, d, stream);
 }
-BENCHMARK(BM_XsensDecode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_XsensDecode)->Arg(4096)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_MotionCalDecode(benchmark::State& state) {
   const auto stream = repeatUntilFull([](int i) {
@@ -70,7 +72,7 @@ void BM_MotionCalDecode(benchmark::State& state) {
   motioncal::MotionCalDecoder d;
   run(state, d, stream);
 }
-BENCHMARK(BM_MotionCalDecode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotionCalDecode)->Arg(4096)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_NmeaDecode(benchmark::State& state) {
   nmea::Message a;
@@ -89,7 +91,7 @@ void BM_NmeaDecode(benchmark::State& state) {
   nmea::NmeaDecoder d;
   run(state, d, stream);
 }
-BENCHMARK(BM_NmeaDecode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NmeaDecode)->Arg(4096)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_MahrsDecode(benchmark::State& state) {
   mahrs::Encoder enc;
@@ -104,7 +106,7 @@ void BM_MahrsDecode(benchmark::State& state) {
   mahrs::MahrsDecoder d;
   run(state, d, stream);
 }
-BENCHMARK(BM_MahrsDecode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MahrsDecode)->Arg(4096)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // Worst case for a scanner: nothing but noise, so every candidate start must be rejected quickly.
 void BM_ResyncOnNoise(benchmark::State& state) {
@@ -113,10 +115,10 @@ void BM_ResyncOnNoise(benchmark::State& state) {
   std::uniform_int_distribution<int> byte(0, 255);
   std::vector<std::uint8_t> noise(kStreamBytes);
   for (auto& b : noise) b = static_cast<std::uint8_t>(byte(rng));
-  auto d = makeDecoder(names.at(static_cast<std::size_t>(state.range(0))));
-  state.SetLabel(names.at(static_cast<std::size_t>(state.range(0))));
+  auto d = makeDecoder(names.at(static_cast<std::size_t>(state.range(1))));
+  state.SetLabel(names.at(static_cast<std::size_t>(state.range(1))));
   run(state, *d, noise);
 }
-BENCHMARK(BM_ResyncOnNoise)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResyncOnNoise)->ArgsProduct({{4096}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
