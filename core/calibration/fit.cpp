@@ -4,9 +4,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "core/calibration/algebraic_fit.h"
 #include "core/calibration/error_model.h"
@@ -99,8 +101,13 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   const Scatter scatter = scatterOf(samples, norm);
   auto sphere = sphereFromScatter(scatter, norm);
   if (!sphere) throw InputError("samples", 0, "no sphere fits the samples (degenerate geometry)");
-  auto diagonal = diagonalFromScatter(scatter, norm);
-  auto full = ellipsoidFromScatter(scatter, norm);
+  // Clustered samples (long rests in one pose) would pull the fit towards that pose.
+  const std::vector<double> weights = declusteringWeights(samples, sphere->hardIron);
+  const Scatter weighted = weights.empty() ? scatter : scatterOf(samples, norm, &weights);
+  if (!weights.empty())
+    if (auto s = sphereFromScatter(weighted, norm)) sphere = s;
+  auto diagonal = diagonalFromScatter(weighted, norm);
+  auto full = ellipsoidFromScatter(weighted, norm);
   if (!diagonal) diagonal = sphere;
   if (!full) full = diagonal;
   if (cancelled()) throw std::runtime_error("cancelled");
@@ -113,15 +120,25 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   base.robust = options.robust;
   base.noiseSigma = sigma;
   base.cancelled = options.cancelled;
-  if (options.expectedFieldStrength && *options.expectedFieldStrength > 0) {
-    base.priors.fieldStrength = *options.expectedFieldStrength;
-    base.priors.fieldStrengthSigma = 0.05 * *options.expectedFieldStrength;
-  }
+  base.weights = weights.empty() ? nullptr : &weights;
   // A very weak prior on the centre (two radii) only keeps planar data finite.
-  base.priors.hardIronMean = sphere->hardIron;
-  base.priors.hardIronSigma = 2.0 * sphere->fieldStrength;
-
+  base.priors.mean.head<3>() = sphere->hardIron;
+  base.priors.sigma.head<3>().setConstant(2.0 * sphere->fieldStrength);
   const Observability obs = assessObservability(samples, sphere->hardIron);
+  if (obs.narrow()) {
+    // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
+    // the radius near the algebraic (ellipsoid-specific) solution; the data still move the
+    // directions they determine.
+    const double shapeSigma = 0.01, rSigma = 0.02;
+    const fit::Theta anchor = fit::thetaFrom(*full, fit::Shape::Full);
+    base.priors.mean.segment<6>(3) = anchor.segment<6>(3);
+    base.priors.sigma(3) = rSigma * anchor(3);
+    base.priors.sigma.tail<5>().setConstant(shapeSigma);
+  }
+  if (options.expectedFieldStrength && *options.expectedFieldStrength > 0) {
+    base.priors.mean(3) = *options.expectedFieldStrength;
+    base.priors.sigma(3) = 0.05 * *options.expectedFieldStrength;
+  }
 
   std::vector<FitModel> models;
   if (options.model == FitModel::Auto)
@@ -129,14 +146,21 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   else
     models = {options.model};
 
-  // Fold labels for cross-validation, reproducible from the seed.
+  // Cross-validation folds by sphere region, not by sample: a held-out fold is a set of
+  // directions the fit has not seen, so a model that only interpolates densely sampled
+  // neighbours (consecutive samples are near duplicates) gains nothing, and one that
+  // extrapolates badly into poorly covered directions is caught.
   std::vector<std::uint8_t> folds;
   if (models.size() > 1) {
-    folds.resize(samples.size());
+    std::array<std::uint8_t, 100> foldOfRegion{};
+    for (std::size_t r = 0; r < foldOfRegion.size(); ++r)
+      foldOfRegion[r] = static_cast<std::uint8_t>(r % kFolds);
     std::mt19937 rng(options.seed);
+    std::shuffle(foldOfRegion.begin(), foldOfRegion.end(), rng);
+    folds.resize(samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i)
-      folds[i] = static_cast<std::uint8_t>(i % kFolds);
-    std::shuffle(folds.begin(), folds.end(), rng);
+      folds[i] =
+          foldOfRegion[static_cast<std::size_t>(coverageRegion(samples[i] - sphere->hardIron))];
   }
 
   struct Trial {
@@ -165,31 +189,50 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     candidates.push_back(c);
   }
 
-  // The simplest model whose held-out residual is within 1 % of the best one.
+  // Model selection: start from the simplest; a richer model replaces it only when the
+  // coverage supports it, it lowers the held-out residual by more than 1 % and it changes
+  // heading by more than twice its own predicted heading uncertainty (otherwise the extra
+  // parameters only add variance).
+  std::vector<FitResult> summaries;
+  for (const auto& t : trials)
+    summaries.push_back(summarise(samples, options, t.model, t.options, t.refined, obs));
   std::size_t chosen = 0;
-  if (trials.size() > 1) {
-    double best = INFINITY;
-    for (const auto& c : candidates) best = std::min(best, c.heldOutRms);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      if (candidates[i].heldOutRms <= 1.01 * best) {
-        chosen = i;
-        break;
-      }
+  const double dipDeg = options.expectedDipDeg.value_or(60.0);
+  for (std::size_t i = 1; i < trials.size(); ++i) {
+    const double gain = 1.0 - candidates[i].heldOutRms / candidates[chosen].heldOutRms;
+    const double change =
+        headingDifferenceDeg(summaries[chosen].calibration, summaries[i].calibration, dipDeg);
+    const double noise = 2.0 * summaries[i].predictedHeadingErrorDeg;
+    // With less than half of the sphere regions covered the richer model extrapolates; it then
+    // has to earn its place by a large held-out gain (10 %), not a marginal one.
+    const double covered = summaries[0].coverage.fraction;
+    const double required = covered < 0.5 ? 0.10 : 0.01;
+    if (covered < 0.5 && gain > 0.01 && gain <= required) {
+      candidates[i].note = "refused: coverage " + std::to_string(static_cast<int>(100 * covered)) +
+                           " % of the sphere regions does not support a " +
+                           std::to_string(static_cast<int>(std::round(100 * gain))) +
+                           " % held-out gain (needs 10 % below half coverage)";
+      continue;
     }
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      if (i < chosen)
-        candidates[i].note = "held-out residual more than 1 % above the best";
-      else if (i > chosen)
-        candidates[i].note = "refused: not better on held-out samples than a simpler model";
+    if (gain > required && change > noise) {
+      candidates[chosen].note = "replaced: " + toString(candidates[i].model) +
+                                " lowers the held-out residual by " +
+                                std::to_string(static_cast<int>(std::round(100 * gain))) + " %";
+      chosen = i;
+    } else {
+      candidates[i].note = gain <= 0.01
+                               ? "refused: held-out residual not 1 % better than " +
+                                     toString(candidates[chosen].model)
+                               : "refused: heading change " + std::to_string(change).substr(0, 5) +
+                                     " deg within twice its predicted uncertainty";
     }
   }
   candidates[chosen].chosen = true;
-  candidates[chosen].note = candidates[chosen].note.empty() ? "chosen" : candidates[chosen].note;
+  if (candidates[chosen].note.empty() || candidates[chosen].note.rfind("replaced", 0) == 0)
+    candidates[chosen].note = "chosen";
 
-  const Trial& t = trials[chosen];
-  FitResult result = summarise(samples, options, t.model, t.options, t.refined, obs);
+  FitResult result = std::move(summaries[chosen]);
   result.candidates = std::move(candidates);
   return result;
 }
-
 }  // namespace magcal

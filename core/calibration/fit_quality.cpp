@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -88,6 +89,48 @@ std::optional<RadiusRange> plausibleRange(const std::string& unit) {
 
 }  // namespace
 
+double headingDifferenceDeg(const Calibration& other, const Calibration& reference, double dipDeg) {
+  const Eigen::Matrix3d winv = reference.softIron.inverse();
+  const double dip = dipDeg / kDeg;
+  double ss = 0;
+  for (int k = 0; k < 360; ++k) {
+    const double psi = 2 * kPi * k / 360;
+    const Eigen::Vector3d cal(std::cos(dip) * std::cos(psi), -std::cos(dip) * std::sin(psi),
+                              std::sin(dip));
+    const Eigen::Vector3d raw = winv * (reference.fieldStrength * cal) + reference.hardIron;
+    const Eigen::Vector3d a = other.apply(raw);
+    const double e = wrapPi(std::atan2(-a.y(), a.x()) - std::atan2(-cal.y(), cal.x()));
+    ss += e * e;
+  }
+  return std::sqrt(ss / 360) * kDeg;
+}
+
+std::vector<double> declusteringWeights(const std::vector<Eigen::Vector3d>& samples,
+                                        const Eigen::Vector3d& centre) {
+  std::vector<int> region(samples.size());
+  std::array<int, 100> counts{};
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    region[i] = coverageRegion(samples[i] - centre);
+    ++counts[static_cast<std::size_t>(region[i])];
+  }
+  std::vector<int> occupied;
+  for (int c : counts)
+    if (c > 0) occupied.push_back(c);
+  std::nth_element(occupied.begin(), occupied.begin() + occupied.size() / 2, occupied.end());
+  const double cap = 2.0 * occupied[occupied.size() / 2];
+  bool any = false;
+  std::vector<double> w(samples.size(), 1.0);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const int c = counts[static_cast<std::size_t>(region[i])];
+    if (c > cap) {
+      w[i] = cap / c;
+      any = true;
+    }
+  }
+  if (!any) w.clear();
+  return w;
+}
+
 Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
                                   const Eigen::Vector3d& centre) {
   Observability o;
@@ -160,18 +203,7 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
   r.coverage = computeCoverage(calibrated, radius);
 
   // Covariance: the data information is rescaled by the noise the fit actually found.
-  fit::Matrix9 prior = fit::Matrix9::Zero();
-  {
-    const auto& pr = ro.priors;
-    auto setPrior = [&](int i, double sigma) {
-      if (i < p && sigma > 0) prior(i, i) = 1.0 / (sigma * sigma);
-    };
-    for (int i = 0; i < 3; ++i) setPrior(i, pr.hardIronSigma);
-    if (pr.fieldStrength) setPrior(3, pr.fieldStrengthSigma);
-    setPrior(4, pr.scaleSigma);
-    setPrior(5, pr.scaleSigma);
-    for (int i = 6; i < 9; ++i) setPrior(i, pr.crossSigma);
-  }
+  const fit::Matrix9 prior = fit::priorInformation(ro.priors, p);
   const double sigmaHat = std::max(refined.sigmaEstimate, 1e-12 * radius);
   const double ratio = (ro.noiseSigma * ro.noiseSigma) / (sigmaHat * sigmaHat);
   const Eigen::MatrixXd info = ((refined.information - prior) * ratio + prior).topLeftCorner(p, p);

@@ -21,6 +21,16 @@ struct Observability {
 Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
                                   const Eigen::Vector3d& centre);
 
+/// RMS heading difference (deg) over level headings between two calibrations, for the readings
+/// that `reference` maps onto a field of this dip.
+double headingDifferenceDeg(const Calibration& other, const Calibration& reference, double dipDeg);
+
+/// Weights that keep clustered samples (a unit resting in one pose) from dominating the fit:
+/// samples in a coverage region holding more than twice the median count of the occupied
+/// regions share the weight of that many. Empty when every weight would be 1.
+std::vector<double> declusteringWeights(const std::vector<Eigen::Vector3d>& samples,
+                                        const Eigen::Vector3d& centre);
+
 FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
                     FitModel model, const fit::RefineOptions& refineOptions,
                     const fit::Refined& refined, const Observability& observability);

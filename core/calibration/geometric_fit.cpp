@@ -57,40 +57,43 @@ inline double residualAndJacobian(const Eigen::Matrix3d& w, const Theta& theta,
   return n - theta(3);
 }
 
+// Adds sample i to the normal equations.
 template <int P>
-Normal<P> accumulate(const std::vector<Eigen::Vector3d>& samples, const Theta& theta, Shape shape,
-                     const Loss& loss) {
-  Normal<P> ne;
-  const Eigen::Matrix3d w = softIronOf(theta, shape);
+inline void addSample(Normal<P>& ne, const Eigen::Matrix3d& w, const Theta& theta,
+                      const std::vector<Eigen::Vector3d>& samples, std::size_t i,
+                      const RefineOptions& o, const Loss& loss) {
   Eigen::Matrix<double, P, 1> j;
   double rho, wt;
-  for (const auto& m : samples) {
-    const double r = residualAndJacobian<P>(w, theta, m, j);
-    loss.eval(r, rho, wt);
-    ne.cost += rho;
-    const double ws = wt * loss.invSigma2;
-    ne.h.template selfadjointView<Eigen::Lower>().rankUpdate(j, ws);
-    ne.g.noalias() += (ws * r) * j;
-  }
+  const double r = residualAndJacobian<P>(w, theta, samples[i], j);
+  loss.eval(r, rho, wt);
+  const double sw = o.weights ? (*o.weights)[i] : 1.0;
+  ne.cost += sw * rho;
+  const double ws = sw * wt * loss.invSigma2;
+  ne.h.template selfadjointView<Eigen::Lower>().rankUpdate(j, ws);
+  ne.g.noalias() += (ws * r) * j;
+}
+
+template <int P>
+Normal<P> accumulate(const std::vector<Eigen::Vector3d>& samples, const Theta& theta,
+                     const RefineOptions& o, const Loss& loss) {
+  Normal<P> ne;
+  const Eigen::Matrix3d w = softIronOf(theta, o.shape);
+  for (std::size_t i = 0; i < samples.size(); ++i) addSample<P>(ne, w, theta, samples, i, o, loss);
   ne.h = ne.h.template selfadjointView<Eigen::Lower>();
   return ne;
 }
 
 template <int P>
 void addPriors(Normal<P>& ne, const Theta& theta, const Priors& priors) {
-  auto add = [&](int i, double mean, double sigma) {
-    if (i >= P || !(sigma > 0)) return;
+  for (int i = 0; i < P; ++i) {
+    const double sigma = priors.sigma(i);
+    if (!(sigma > 0)) continue;
     const double inv = 1.0 / (sigma * sigma);
-    const double d = theta(i) - mean;
+    const double d = theta(i) - priors.mean(i);
     ne.cost += 0.5 * d * d * inv;
     ne.g(i) += d * inv;
     ne.h(i, i) += inv;
-  };
-  for (int i = 0; i < 3; ++i) add(i, priors.hardIronMean(i), priors.hardIronSigma);
-  if (priors.fieldStrength) add(3, *priors.fieldStrength, priors.fieldStrengthSigma);
-  add(4, 0.0, priors.scaleSigma);
-  add(5, 0.0, priors.scaleSigma);
-  for (int i = 6; i < 9; ++i) add(i, 0.0, priors.crossSigma);
+  }
 }
 
 bool plausible(const Theta& theta, Shape shape) {
@@ -124,7 +127,7 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
       loss.robust = true;
       loss.scale = kCauchy * out.robustScale;
     }
-    auto current = accumulate<P>(samples, theta, options.shape, loss);
+    auto current = accumulate<P>(samples, theta, options, loss);
     addPriors<P>(current, theta, options.priors);
     double lambda = 1e-4;
     termination = "iteration limit";
@@ -138,7 +141,7 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
       trial.head<P>() += step;
       bool accepted = false;
       if (step.allFinite() && plausible(trial, options.shape)) {
-        auto next = accumulate<P>(samples, trial, options.shape, loss);
+        auto next = accumulate<P>(samples, trial, options, loss);
         addPriors<P>(next, trial, options.priors);
         if (next.cost <= current.cost) {
           const double gain = current.cost - next.cost;
@@ -170,9 +173,10 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
   for (const auto& m : samples) {
     const double r = residualOf(theta, options.shape, m);
     loss.eval(r, rho, wt);
+    const double sw = options.weights ? (*options.weights)[&m - samples.data()] : 1.0;
     ss += r * r;
-    wss += wt * r * r;
-    wsum += wt;
+    wss += sw * wt * r * r;
+    wsum += sw * wt;
     if (wt < 0.5) ++out.downweighted;
   }
   const double n = static_cast<double>(samples.size());
@@ -196,16 +200,8 @@ CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
   }
   std::vector<Normal<P>> perFold(static_cast<std::size_t>(foldCount));
   const Eigen::Matrix3d w = softIronOf(fit.theta, options.shape);
-  Eigen::Matrix<double, P, 1> j;
-  double rho, wt;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double r = residualAndJacobian<P>(w, fit.theta, samples[i], j);
-    loss.eval(r, rho, wt);
-    auto& ne = perFold[folds[i]];
-    const double ws = wt * loss.invSigma2;
-    ne.h.template selfadjointView<Eigen::Lower>().rankUpdate(j, ws);
-    ne.g.noalias() += (ws * r) * j;
-  }
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    addSample<P>(perFold[folds[i]], w, fit.theta, samples, i, options, loss);
   const Eigen::Matrix<double, P, P> total = fit.information.topLeftCorner<P, P>();
   std::vector<Theta> thetas(static_cast<std::size_t>(foldCount), fit.theta);
   std::vector<Eigen::Matrix3d> ws(static_cast<std::size_t>(foldCount));
@@ -217,21 +213,29 @@ CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
   }
   // Held-out residuals; a robust fit clips them at 3 sigma so outliers do not pick the model.
   const double clip = options.robust ? 3.0 * fit.robustScale : INFINITY;
-  double held = 0, train = 0;
+  double held = 0, train = 0, wsum = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const int k = folds[i];
     const Eigen::Vector3d& m = samples[i];
     const double r =
         std::min(std::abs((ws[k] * (m - thetas[k].head<3>())).norm() - thetas[k](3)), clip);
     const double r0 = std::min(std::abs(residualOf(fit.theta, options.shape, m)), clip);
-    held += r * r;
-    train += r0 * r0;
+    const double sw = options.weights ? (*options.weights)[i] : 1.0;
+    held += sw * r * r;
+    train += sw * r0 * r0;
+    wsum += sw;
   }
-  const double n = static_cast<double>(samples.size());
-  return {std::sqrt(held / n), std::sqrt(train / n)};
+  return {std::sqrt(held / wsum), std::sqrt(train / wsum)};
 }
 
 }  // namespace
+
+Matrix9 priorInformation(const Priors& priors, int p) {
+  Matrix9 m = Matrix9::Zero();
+  for (int i = 0; i < p; ++i)
+    if (priors.sigma(i) > 0) m(i, i) = 1.0 / (priors.sigma(i) * priors.sigma(i));
+  return m;
+}
 
 int parameterCount(Shape shape) {
   switch (shape) {

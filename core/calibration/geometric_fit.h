@@ -24,20 +24,22 @@ using Matrix9 = Eigen::Matrix<double, 9, 9>;
 Eigen::Matrix3d softIronOf(const Theta& theta, Shape shape);
 Theta thetaFrom(const EllipsoidEstimate& start, Shape shape);  ///< rescaled to trace W = 3
 
+/// Independent Gaussian priors on theta; sigma 0 means none. Defaults: plausible shape about W = I
+/// (scale terms 0.2, cross terms 0.1).
 struct Priors {
-  std::optional<double> fieldStrength;  ///< mean of R
-  double fieldStrengthSigma = 0.0;
-  double scaleSigma = 0.2;  ///< d1, d2 about 0
-  double crossSigma = 0.1;  ///< e12, e13, e23 about 0
-  Eigen::Vector3d hardIronMean = Eigen::Vector3d::Zero();
-  double hardIronSigma = 0.0;  ///< 0: none; a very weak one keeps planar data finite
+  Theta mean = Theta::Zero();
+  Theta sigma = (Theta() << 0, 0, 0, 0, 0.2, 0.2, 0.1, 0.1, 0.1).finished();
 };
+/// Diagonal prior information of the first p entries.
+Matrix9 priorInformation(const Priors& priors, int p);
 
 struct RefineOptions {
   Shape shape = Shape::Full;
   bool robust = false;
   double noiseSigma = 1.0;  ///< weighting of the data against the priors, input units
   Priors priors;
+  /// Per-sample weights (nullptr: all 1), e.g. to keep clustered samples from dominating.
+  const std::vector<double>* weights = nullptr;
   int maxIterations = 60;
   std::function<bool()> cancelled;
 };

@@ -1,0 +1,64 @@
+// Speed of the calibration fit: full `auto` fit (three models, cross-validation, covariance) at
+// 10k and 1M samples (goals: < 5 ms and < 1 s on one core, linear in N), and the algebraic
+// stage per sample (goal: at least MotionCal's 0.2 us per sample on its 650-sample buffer).
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "core/calibration/algebraic_fit.h"
+#include "core/calibration/fit.h"
+#include "core/simulation/calibration_scenario.h"
+
+namespace {
+
+const std::vector<Eigen::Vector3d>& tumble(std::size_t n) {
+  static std::map<std::size_t, std::vector<Eigen::Vector3d>> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    magcal::sim::ScenarioOptions o;
+    o.samples = n;
+    it = cache.emplace(n, magcal::sim::simulate(o).mag).first;
+  }
+  return it->second;
+}
+
+void BM_AutoFit(benchmark::State& state) {
+  const auto& samples = tumble(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    auto r = magcal::fitCalibration(samples);
+    benchmark::DoNotOptimize(r.calibration.hardIron);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_AutoFit)
+    ->RangeMultiplier(10)
+    ->Range(1000, 1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+
+void BM_FullFit(benchmark::State& state) {
+  const auto& samples = tumble(static_cast<std::size_t>(state.range(0)));
+  magcal::FitOptions o;
+  o.model = magcal::FitModel::Full;
+  for (auto _ : state) {
+    auto r = magcal::fitCalibration(samples, o);
+    benchmark::DoNotOptimize(r.calibration.hardIron);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_FullFit)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_AlgebraicStage(benchmark::State& state) {
+  const auto& samples = tumble(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    const auto n = magcal::normalisationOf(samples);
+    const auto s = magcal::scatterOf(samples, n);
+    auto e = magcal::ellipsoidFromScatter(s, n);
+    benchmark::DoNotOptimize(e);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AlgebraicStage)->Arg(650)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

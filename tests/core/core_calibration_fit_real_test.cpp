@@ -1,0 +1,104 @@
+// Fits of real recordings (tests/data): heading against the optical reference of BROAD, the
+// CK-Explorer ellipsoid, the never-turned-over x-io Fusion log. Heading error is measured by
+// core_calibration_heading_reference.h (1 s block means, one constant offset removed).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cstdio>
+
+#include "core/calibration/fit.h"
+#include "tests/core/core_calibration_heading_reference.h"
+
+namespace magcal {
+namespace {
+
+using testing::headingErrorAgainstReferenceDeg;
+
+const std::string kData = MAGCAL_TEST_DATA_DIR;
+
+bool hasWarning(const FitResult& r, const std::string& word) {
+  for (const auto& w : r.verdict.warnings)
+    if (w.find(word) != std::string::npos) return true;
+  return false;
+}
+
+TEST(FitReal, BroadTrial01AutoDoesNotMakeHeadingWorse) {
+  const auto rec = testing::readBroad(kData + "/broad/01_undisturbed_slow_rotation_A_28p57Hz.csv");
+  const auto movement = [&](std::size_t i) { return static_cast<bool>(rec.movement[i]); };
+  const double raw = headingErrorAgainstReferenceDeg(rec, Calibration{}, movement);
+  const FitResult r = fitCalibration(rec.mag);
+  const double fitted = headingErrorAgainstReferenceDeg(rec, r.calibration, movement);
+  FitOptions full;
+  full.model = FitModel::Full;
+  const FitResult f = fitCalibration(rec.mag, full);
+  Calibration upper = f.calibration;
+  upper.softIron = f.physical.upperTriangular;
+  const double symmetric = headingErrorAgainstReferenceDeg(rec, f.calibration, movement);
+  const double triangular = headingErrorAgainstReferenceDeg(rec, upper, movement);
+  std::printf(
+      "BROAD 01: raw %.3f deg, auto (%s) %.3f deg; full applied symmetric %.3f, "
+      "upper-triangular %.3f\n",
+      raw, toString(r.model).c_str(), fitted, symmetric, triangular);
+  EXPECT_NEAR(raw, 1.93, 0.1);  // the figure of the notes: the helper measures the same thing
+  EXPECT_LE(fitted, raw);
+  EXPECT_LT(symmetric, triangular);  // applying the rotated (triangular) form biases heading
+  EXPECT_TRUE(r.verdict.pass) << r.report();
+}
+
+TEST(FitReal, BroadTrial32HardIronSegmentRecoversTheMagnet) {
+  const auto rec =
+      testing::readBroad(kData + "/broad/32_disturbed_attached_magnet_1cm_28p57Hz.csv");
+  const auto segment = [&](std::size_t i) { return rec.time[i] >= 40 && rec.time[i] <= 89; };
+  const auto control = [&](std::size_t i) { return rec.time[i] >= 101 && rec.time[i] <= 125; };
+  std::vector<Eigen::Vector3d> samples;
+  for (std::size_t i = 0; i < rec.mag.size(); ++i)
+    if (segment(i)) samples.push_back(rec.mag[i]);
+  const FitResult r = fitCalibration(samples);
+  const double reference = headingErrorAgainstReferenceDeg(rec, Calibration{}, control);
+  const double raw = headingErrorAgainstReferenceDeg(rec, Calibration{}, segment);
+  const double fitted = headingErrorAgainstReferenceDeg(rec, r.calibration, segment);
+  FitOptions full;
+  full.model = FitModel::Full;
+  const double fullFit =
+      headingErrorAgainstReferenceDeg(rec, fitCalibration(samples, full).calibration, segment);
+  std::printf(
+      "BROAD 32: control %.3f deg, segment raw %.2f, auto (%s) %.3f (%.3fx), forced full "
+      "%.3f (%.3fx); centre (%.2f, %.2f, %.2f)\n",
+      reference, raw, toString(r.model).c_str(), fitted, fitted / reference, fullFit,
+      fullFit / reference, r.calibration.hardIron.x(), r.calibration.hardIron.y(),
+      r.calibration.hardIron.z());
+  EXPECT_LT((r.calibration.hardIron - Eigen::Vector3d(-7.2, -1.0, 58.0)).norm(), 0.5);
+  EXPECT_NEAR(r.calibration.fieldStrength, 44.5, 1.0);
+  EXPECT_LT(fitted, 1.15 * reference);  // MotionCal 1.08x, plain sphere 1.15x in the notes
+  EXPECT_LT(fitted, fullFit);           // model selection refuses the unsupported full fit
+  EXPECT_NE(r.model, FitModel::Full);
+}
+
+TEST(FitReal, CkExplorerEllipsoidAxisRatio) {
+  const auto t = testing::readCsv(kData + "/ck-explorer/acc_mag_log.csv");
+  FitOptions o;
+  o.unit = "G";
+  const FitResult r = fitCalibration(testing::vectors(t, "mx", "my", "mz"), o);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(r.calibration.softIron);
+  const double ratio = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+  std::printf("CK-Explorer: model %s, axis ratio %.4f, R %.4f G, residual %.2f %%\n",
+              toString(r.model).c_str(), ratio, r.calibration.fieldStrength, r.residualRmsPercent);
+  EXPECT_EQ(r.model, FitModel::Full);
+  EXPECT_NEAR(ratio, 1.09, 0.02);
+  EXPECT_TRUE(r.verdict.pass) << r.report();
+  EXPECT_LT(r.magnitudeSpreadAfter, 0.1 * r.magnitudeSpreadBefore);
+}
+
+TEST(FitReal, XioFusionNeverTurnedOverDrawsACoverageWarning) {
+  const auto t = testing::readCsv(kData + "/xio-fusion/sensor_data.csv");
+  const FitResult r = fitCalibration(
+      testing::vectors(t, "Magnetometer X (uT)", "Magnetometer Y (uT)", "Magnetometer Z (uT)"));
+  std::printf("x-io Fusion: model %s, coverage %.0f %%, gaps %.1f %%\n", toString(r.model).c_str(),
+              100 * r.coverage.fraction, r.coverage.gapsPercent);
+  EXPECT_TRUE(hasWarning(r, "coverage")) << r.report();
+  EXPECT_TRUE(hasWarning(r, "narrow tilt")) << r.report();
+  EXPECT_EQ(r.model, FitModel::Sphere);  // the ellipsoid is not supported by a cap of directions
+}
+
+}  // namespace
+}  // namespace magcal
