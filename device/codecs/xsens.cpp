@@ -204,12 +204,17 @@ void XsensDecoder::parse(bool final) {
       dropPreamble();
       continue;
     }
-    handle(p, header, length);
+    if (!handle(p, header, length)) {
+      // An 8-bit sum passes by chance for 1 in 256 false starts; an MTData2 that does not parse is
+      // more likely one of those than a real frame, so only its preamble is given up.
+      dropPreamble();
+      continue;
+    }
     framer_.consume(total);
   }
 }
 
-void XsensDecoder::handle(const std::uint8_t* frame, std::size_t headerSize,
+bool XsensDecoder::handle(const std::uint8_t* frame, std::size_t headerSize,
                           std::size_t payloadSize) {
   const std::uint8_t id = frame[2];
   const std::uint8_t* payload = frame + headerSize;
@@ -219,7 +224,7 @@ void XsensDecoder::handle(const std::uint8_t* frame, std::size_t headerSize,
       packet = parseMtData2(payload, payloadSize);
     } catch (const InputError&) {
       ++stats_.malformed;
-      return;
+      return false;
     }
     noteFrame();
     if (packet.packetCounter) noteCounter(*packet.packetCounter, 65536);
@@ -235,7 +240,7 @@ void XsensDecoder::handle(const std::uint8_t* frame, std::size_t headerSize,
       m.data = std::move(packet);
       emitMessage(std::move(m));
     }
-    return;
+    return true;
   }
   noteFrame();
   Message m;
@@ -267,6 +272,7 @@ void XsensDecoder::handle(const std::uint8_t* frame, std::size_t headerSize,
       break;
   }
   emitMessage(std::move(m));
+  return true;
 }
 
 DataPacket parseMtData2(const std::uint8_t* payload, std::size_t size) {

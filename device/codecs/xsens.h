@@ -28,7 +28,8 @@ class XsensDecoder : public Decoder {
 
  private:
   void parse(bool final);
-  void handle(const std::uint8_t* frame, std::size_t headerSize, std::size_t payloadSize);
+  /// False when the frame is not usable (malformed MTData2).
+  bool handle(const std::uint8_t* frame, std::size_t headerSize, std::size_t payloadSize);
   Framer framer_;
   double hostTime_ = 0.0;
   bool emitData_ = false;
