@@ -58,11 +58,15 @@ LinkStatus DeviceLink::status() {
 }
 
 device::WriteResult DeviceLink::writeCalibration(const Calibration& calibration,
-                                                 bool validationPassed) {
+                                                 bool validationPassed,
+                                                 const std::vector<std::uint8_t>& neuralModel) {
   device::WriteOptions options;
   options.validationPassed = validationPassed;
-  if (choice_.protocol == QLatin1String("mahrs"))
-    return device::writeMahrs(*reader_, device::toMahrsImage(calibration), options);
+  if (choice_.protocol == QLatin1String("mahrs")) {
+    auto image = device::toMahrsImage(calibration);
+    image.neuralModel = neuralModel;
+    return device::writeMahrs(*reader_, image, options);
+  }
   if (choice_.protocol == QLatin1String("motioncal"))
     return device::writeMotionCal(*reader_, device::toMotionCal(calibration), options);
   device::WriteResult r;

@@ -32,7 +32,9 @@ class DeviceLink {
   /// Counters and state, from the reader's statistics.
   LinkStatus status();
   /// Writes (stage, read back, compare, commit) after validation; says exactly what failed.
-  device::WriteResult writeCalibration(const Calibration& calibration, bool validationPassed);
+  /// `neuralModel` (mahrs only) travels in the image as the device's heading-model blob.
+  device::WriteResult writeCalibration(const Calibration& calibration, bool validationPassed,
+                                       const std::vector<std::uint8_t>& neuralModel = {});
   /// What the device holds now (read back), if its protocol can tell; `why` says why not.
   std::optional<Calibration> readCalibration(std::string& why);
   [[nodiscard]] const DeviceChoice& choice() const { return choice_; }

@@ -35,6 +35,7 @@ class LiveDashboard : public QWidget {
   void setCalibration(const Calibration& calibration, const QString& source);
   [[nodiscard]] const Calibration& calibration() const { return calibration_; }
   void setExpectedField(const ExpectedField& field);
+  [[nodiscard]] const ExpectedField& expectedField() const { return expected_; }
   void clear();
 
   [[nodiscard]] PointCloudView* view() const { return view_; }

@@ -15,6 +15,7 @@
 #include "ui/device_session.h"
 #include "ui/live_dashboard.h"
 #include "ui/point_cloud_view.h"
+#include "ui/wizard/calibration_wizard.h"
 
 namespace magcal::ui {
 
@@ -108,7 +109,15 @@ void MainWindow::buildMenus() {
   (void)wizard;
 }
 
-void MainWindow::openWizard() {}
+void MainWindow::openWizard() {
+  auto* wizard = new CalibrationWizard(session_, dashboard_->expectedField(), this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  connect(wizard, &QWizard::finished, this, [this, wizard](int) {
+    if (wizard->state().fit)
+      dashboard_->setCalibration(wizard->state().fit->calibration, tr("from the wizard"));
+  });
+  wizard->show();
+}
 
 void MainWindow::openCalibrationFile() {}
 

@@ -1,0 +1,114 @@
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QVBoxLayout>
+#include <nlohmann/json.hpp>
+
+#include "core/io/atomic_write.h"
+#include "core/io/calibration_file.h"
+#include "ui/report.h"
+#include "ui/wizard/pages.h"
+
+namespace magcal::ui {
+
+FinishPage::FinishPage(WizardState& state)
+    : s_(state),
+      operator_(new QLineEdit(this)),
+      location_(new QLineEdit(this)),
+      summary_(new QLabel(this)),
+      saved_(new QLabel(this)) {
+  setTitle(tr("8. Finish"));
+  setSubTitle(tr("Save the calibration file and the session, and export the report."));
+  QSettings settings;
+  operator_->setText(settings.value(QStringLiteral("report/operator")).toString());
+  location_->setText(settings.value(QStringLiteral("report/location")).toString());
+  summary_->setWordWrap(true);
+  summary_->setTextFormat(Qt::RichText);
+  saved_->setWordWrap(true);
+  auto* save =
+      new QPushButton(tr("Save calibration, session and report (HTML, PDF, JSON)..."), this);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Operator"), operator_);
+  form->addRow(tr("Location"), location_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(summary_);
+  layout->addLayout(form);
+  layout->addWidget(save, 0, Qt::AlignLeft);
+  layout->addWidget(saved_);
+  layout->addStretch(1);
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Folder for the calibration and the report"));
+    if (dir.isEmpty()) return;
+    try {
+      saveAll(dir);
+    } catch (const std::exception& e) {
+      QMessageBox::critical(this, tr("Saving failed"), QString::fromStdString(e.what()));
+    }
+  });
+}
+
+void FinishPage::initializePage() {
+  const bool wrote = s_.writeResult && s_.writeResult->ok();
+  summary_->setText(tr("Fit: %1. Heading validation: %2%3. Write-back: %4.")
+                        .arg(s_.fit && s_.fit->verdict.pass ? tr("pass") : tr("fail"))
+                        .arg(s_.validationPassed ? tr("pass") : tr("fail"))
+                        .arg(s_.validationOverridden ? tr(" (overridden)") : QString())
+                        .arg(wrote ? tr("<b style='color:#2ca02c'>written and verified</b>")
+                                   : tr("<b>not written</b>")));
+}
+
+QStringList FinishPage::saveAll(const QString& folder) {
+  QSettings settings;
+  settings.setValue(QStringLiteral("report/operator"), operator_->text());
+  settings.setValue(QStringLiteral("report/location"), location_->text());
+  const QString stamp = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  const QString base = QDir(folder).filePath(QStringLiteral("magcal-") + stamp);
+  QStringList written;
+  ReportMeta meta{operator_->text(), location_->text(),
+                  QString::fromStdString(io::utcNowIso8601())};
+  if (s_.fit) {
+    io::CalibrationFile file;
+    file.fit = *s_.fit;
+    file.outputUnit = "uT";
+    file.expectedFieldStrength = s_.expected.totalUt;
+    file.expectedInclinationDeg = s_.expected.dipDeg;
+    file.expectedDeclinationDeg = s_.expected.declinationDeg;
+    file.provenance.inputFile = "magcal-workstation wizard";
+    file.provenance.sampleCount = s_.raw.size();
+    file.provenance.createdUtc = meta.dateUtc.toStdString();
+    file.provenance.software = "magcal-workstation 0.1.0";
+    if (s_.models) file.headingModel = evaluation::toJson(*s_.models);
+    io::writeCalibrationFile((base + QStringLiteral("-calibration.json")).toStdString(), file);
+    written << base + QStringLiteral("-calibration.json");
+  }
+  // The session: what was collected and decided, enough to redo the fit or audit the run.
+  nlohmann::json session;
+  session["raw_ut"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < s_.raw.size(); ++i) {
+    nlohmann::json row = {s_.raw[i].x(), s_.raw[i].y(), s_.raw[i].z()};
+    if (i < s_.acc.size() && s_.acc[i].allFinite())
+      row.insert(row.end(), {s_.acc[i].x(), s_.acc[i].y(), s_.acc[i].z()});
+    session["raw_ut"].push_back(row);
+  }
+  session["heading_recording"] = {{"ahrs_samples", s_.recording.t.size()},
+                                  {"reference_samples", s_.recording.tRef.size()}};
+  session["report"] = reportJson(s_, meta);
+  io::writeFileAtomically((base + QStringLiteral("-session.json")).toStdString(), session.dump(1));
+  written << base + QStringLiteral("-session.json");
+  writeReportHtml(base + QStringLiteral("-report.html"), s_, meta);
+  writeReportPdf(base + QStringLiteral("-report.pdf"), s_, meta);
+  writeReportJson(base + QStringLiteral("-report.json"), s_, meta);
+  written << base + QStringLiteral("-report.html") << base + QStringLiteral("-report.pdf")
+          << base + QStringLiteral("-report.json");
+  saved_->setText(tr("Saved:\n%1").arg(written.join(QLatin1Char('\n'))));
+  return written;
+}
+
+}  // namespace magcal::ui

@@ -1,0 +1,176 @@
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTextEdit>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include "ui/point_cloud_view.h"
+#include "ui/time_chart.h"
+#include "ui/wizard/pages.h"
+
+namespace magcal::ui {
+
+FitPage::FitPage(WizardState& state)
+    : s_(state),
+      view_(new PointCloudView(this)),
+      residuals_(
+          new TimeChart(tr("Residuals |W(m - b)| - R"), tr("sample"), tr("residual (uT)"), this)),
+      report_(new QTextEdit(this)),
+      models_(new QTableWidget(0, 4, this)),
+      verdict_(new QLabel(this)),
+      busy_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      retry_(new QPushButton(tr("Fit again"), this)),
+      override_(
+          new QCheckBox(tr("Continue although the verdict failed (recorded in the report)"), this)),
+      showCalibrated_(new QCheckBox(tr("Show calibrated samples on their sphere"), this)) {
+  setTitle(tr("3. Fit"));
+  setSubTitle(
+      tr("The automatic model choice by cross-validation, refined by a maximum-likelihood fit; "
+         "the ellipsoid is drawn over the raw samples."));
+  residuals_->addSeries(tr("residual"), true);
+  report_->setReadOnly(true);
+  report_->setFont(QFont(QStringLiteral("monospace"), 8));
+  models_->setHorizontalHeaderLabels(
+      {tr("model"), tr("held-out RMS (uT)"), tr("train RMS (uT)"), tr("chosen")});
+  models_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  models_->verticalHeader()->hide();
+  models_->setMaximumHeight(140);
+  verdict_->setWordWrap(true);
+  verdict_->setTextFormat(Qt::RichText);
+  busy_->setRange(0, 0);
+  view_->setMinimumSize(420, 330);
+  residuals_->setMinimumHeight(170);
+
+  auto* left = new QVBoxLayout;
+  left->addWidget(view_, 3);
+  left->addWidget(showCalibrated_);
+  left->addWidget(residuals_, 2);
+  auto* right = new QVBoxLayout;
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(busy_, 1);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(retry_);
+  right->addLayout(buttons);
+  right->addWidget(verdict_);
+  right->addWidget(models_);
+  right->addWidget(report_, 1);
+  right->addWidget(override_);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(left, 1);
+  layout->addLayout(right, 1);
+
+  connect(cancel_, &QPushButton::clicked, this, [this] {
+    if (cancelFlag_) *cancelFlag_ = true;
+  });
+  connect(retry_, &QPushButton::clicked, this, &FitPage::start);
+  connect(override_, &QCheckBox::toggled, this, [this](bool on) {
+    s_.fitVerdictOverridden = on;
+    emit completeChanged();
+  });
+  connect(showCalibrated_, &QCheckBox::toggled, view_, &PointCloudView::setShowCalibrated);
+  connect(&watcher_, &QFutureWatcher<void>::finished, this, &FitPage::finished);
+}
+
+void FitPage::initializePage() {
+  view_->setRaw(s_.raw);
+  view_->setCalibration(std::nullopt);
+  start();
+}
+
+void FitPage::cleanupPage() {
+  if (cancelFlag_) *cancelFlag_ = true;
+  watcher_.waitForFinished();
+}
+
+void FitPage::start() {
+  if (watcher_.isRunning()) return;
+  s_.fit.reset();
+  override_->setChecked(false);
+  override_->setEnabled(false);
+  busy_->show();
+  cancel_->setEnabled(true);
+  retry_->setEnabled(false);
+  verdict_->setText(tr("Fitting %1 samples in the background...").arg(s_.raw.size()));
+  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  pending_ = std::make_shared<FitResult>();
+  error_ = std::make_shared<QString>();
+  FitOptions options;
+  options.model = FitModel::Auto;
+  options.expectedFieldStrength = s_.expected.totalUt;
+  options.expectedDipDeg = s_.expected.dipDeg;
+  const bool haveAcc = std::all_of(s_.acc.begin(), s_.acc.end(),
+                                   [](const Eigen::Vector3d& a) { return a.allFinite(); });
+  if (haveAcc) options.accelerometer = s_.acc;
+  auto flag = cancelFlag_;
+  options.cancelled = [flag] { return flag->load(); };
+  // The worker gets copies only: the page may be left (and cancel) while it runs.
+  watcher_.setFuture(QtConcurrent::run([raw = s_.raw, options, out = pending_, err = error_] {
+    try {
+      *out = fitCalibration(raw, options);
+    } catch (const std::exception& e) {
+      *err = QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void FitPage::finished() {
+  busy_->hide();
+  cancel_->setEnabled(false);
+  retry_->setEnabled(true);
+  if (!error_->isEmpty()) {
+    verdict_->setText(
+        tr("<b style='color:#d62728'>Fit failed:</b> %1").arg(error_->toHtmlEscaped()));
+    emit completeChanged();
+    return;
+  }
+  const FitResult& r = *pending_;
+  s_.fit = r;
+  view_->setCalibration(r.calibration);
+  QVector<QPointF> res;
+  for (std::size_t i = 0; i < s_.raw.size(); ++i)
+    res.push_back(QPointF(i, r.calibration.apply(s_.raw[i]).norm() - r.calibration.fieldStrength));
+  residuals_->setPoints(0, res);
+  models_->setRowCount(static_cast<int>(r.candidates.size()));
+  for (int i = 0; i < models_->rowCount(); ++i) {
+    const auto& c = r.candidates[static_cast<std::size_t>(i)];
+    models_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(toString(c.model))));
+    models_->setItem(i, 1, new QTableWidgetItem(QString::number(c.heldOutRms, 'f', 3)));
+    models_->setItem(i, 2, new QTableWidgetItem(QString::number(c.trainRms, 'f', 3)));
+    models_->setItem(i, 3, new QTableWidgetItem(c.chosen ? tr("yes") : QString()));
+  }
+  report_->setPlainText(QString::fromStdString(r.report()));
+  QString text = r.verdict.pass ? tr("<b style='color:#2ca02c'>PASS</b>")
+                                : tr("<b style='color:#d62728'>FAIL</b>");
+  text += tr(" model %1, residual RMS %2 uT (%3 %), |B| %4 uT, predicted heading error %5 deg (1 "
+             "sigma)")
+              .arg(QString::fromStdString(toString(r.model)))
+              .arg(r.residualRms, 0, 'f', 3)
+              .arg(r.residualRmsPercent, 0, 'f', 2)
+              .arg(r.calibration.fieldStrength, 0, 'f', 2)
+              .arg(r.predictedHeadingErrorDeg, 0, 'f', 3);
+  for (const auto& reason : r.verdict.reasons)
+    text += QStringLiteral("<br>- ") + QString::fromStdString(reason).toHtmlEscaped();
+  for (const auto& w : r.verdict.warnings)
+    text += QStringLiteral("<br><span style='color:#b07000'>warning: %1</span>")
+                .arg(QString::fromStdString(w).toHtmlEscaped());
+  if (s_.collectionForced)
+    text +=
+        tr("<br><span style='color:#b07000'>warning: collection was finished before the coverage "
+           "target</span>");
+  verdict_->setText(text);
+  override_->setEnabled(!r.verdict.pass);
+  s_.cloudImage = view_->renderImage();
+  emit completeChanged();
+}
+
+bool FitPage::isComplete() const {
+  return s_.fit && (s_.fit->verdict.pass || s_.fitVerdictOverridden);
+}
+
+}  // namespace magcal::ui

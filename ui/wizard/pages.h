@@ -1,0 +1,216 @@
+#pragma once
+// The eight pages of the calibration wizard (one .cpp each).
+#include <QFutureWatcher>
+#include <QWizardPage>
+#include <atomic>
+#include <memory>
+
+#include "core/calibration/sample_acceptance.h"
+#include "ui/wizard/wizard_state.h"
+
+class QCheckBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QTextEdit;
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace magcal::ui {
+
+class DevicePanel;
+class PointCloudView;
+class TimeChart;
+
+class ConnectPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit ConnectPage(WizardState& state);
+  [[nodiscard]] bool isComplete() const override;
+  void initializePage() override;
+
+ private:
+  void refresh();
+  WizardState& s_;
+  DevicePanel* ahrs_;
+  DevicePanel* reference_;
+  QLabel* why_;
+};
+
+class CollectPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit CollectPage(WizardState& state);
+  void initializePage() override;
+  void cleanupPage() override;
+  [[nodiscard]] bool isComplete() const override;
+  [[nodiscard]] bool validatePage() override;
+  [[nodiscard]] std::size_t accepted() const { return acceptance_.accepted().size(); }
+  void force() { forceRequested(); }
+
+ private:
+  void onSamples(const std::vector<Sample>& samples);
+  void refreshFigures();
+  void forceRequested();
+  WizardState& s_;
+  SampleAcceptance acceptance_;
+  std::vector<Eigen::Vector3d> acc_;
+  PointCloudView* view_;
+  QLabel* figures_;
+  QLabel* hint_;
+  QLabel* deviceState_;
+  QProgressBar* progress_;
+  QPushButton* forceButton_;
+  QPushButton* reconnect_;
+  bool targetReached_ = false;
+  bool forced_ = false;
+  double gaps_ = 100.0;
+  QMetaObject::Connection samplesConn_, statusConn_;
+};
+
+class FitPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit FitPage(WizardState& state);
+  void initializePage() override;
+  void cleanupPage() override;
+  [[nodiscard]] bool isComplete() const override;
+  [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+
+ private:
+  void start();
+  void finished();
+  WizardState& s_;
+  PointCloudView* view_;
+  TimeChart* residuals_;
+  QTextEdit* report_;
+  QTableWidget* models_;
+  QLabel* verdict_;
+  QProgressBar* busy_;
+  QPushButton* cancel_;
+  QPushButton* retry_;
+  QCheckBox* override_;
+  QCheckBox* showCalibrated_;
+  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  QFutureWatcher<void> watcher_;
+  std::shared_ptr<FitResult> pending_;
+  std::shared_ptr<QString> error_;
+};
+
+class HeadingDataPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit HeadingDataPage(WizardState& state);
+  void initializePage() override;
+  void cleanupPage() override;
+  [[nodiscard]] bool isComplete() const override;
+  void stopRecording();
+
+ private:
+  void onSamples(DeviceRole role, const std::vector<Sample>& samples);
+  void tick();
+  void prepare();
+  WizardState& s_;
+  QComboBox* motion_;
+  QProgressBar* progress_;
+  QTableWidget* bins_;
+  QLabel* status_;
+  QPushButton* startStop_;
+  TimeChart* headings_;
+  std::array<int, 12> binCounts_{};
+  bool recording_ = false;
+  double startTime_ = -1, lastTime_ = 0;
+  QMetaObject::Connection samplesConn_;
+  QTimer* timer_;
+  QFutureWatcher<void> watcher_;
+  std::shared_ptr<evaluation::HeadingData> pending_;
+  std::shared_ptr<QString> error_;
+};
+
+class TrainPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit TrainPage(WizardState& state);
+  void initializePage() override;
+  void cleanupPage() override;
+  [[nodiscard]] bool isComplete() const override;
+  [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+  void cancel();
+
+ private:
+  void start();
+  void finished();
+  WizardState& s_;
+  TimeChart* loss_;
+  QTableWidget* table_;
+  QLabel* status_;
+  QProgressBar* progress_;
+  QPushButton* cancel_;
+  QPushButton* retry_;
+  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  QFutureWatcher<void> watcher_;
+  std::shared_ptr<evaluation::HeadingModels> pending_;
+  std::shared_ptr<evaluation::HeadingComparison> pendingComparison_;
+  std::shared_ptr<QString> error_;
+  int trainSeries_ = 0, validationSeries_ = 0;
+};
+
+class ValidatePage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit ValidatePage(WizardState& state);
+  void initializePage() override;
+  [[nodiscard]] bool isComplete() const override;
+
+ private:
+  void evaluate();
+  WizardState& s_;
+  QTextEdit* table_;
+  TimeChart* errorPlot_;
+  QDoubleSpinBox* rmsLimit_;
+  QDoubleSpinBox* maxLimit_;
+  QLabel* verdict_;
+  QCheckBox* override_;
+};
+
+class WritePage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit WritePage(WizardState& state);
+  void initializePage() override;
+  [[nodiscard]] bool isComplete() const override;
+  void write();
+  [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+
+ private:
+  void finished();
+  WizardState& s_;
+  QPushButton* writeButton_;
+  QProgressBar* busy_;
+  QTableWidget* compare_;
+  QTextEdit* log_;
+  QLabel* result_;
+  QFutureWatcher<void> watcher_;
+  struct Outcome;
+  std::shared_ptr<Outcome> pending_;
+};
+
+class FinishPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit FinishPage(WizardState& state);
+  void initializePage() override;
+  /// Writes calibration JSON, session JSON and the report (HTML, PDF, JSON) into `folder`.
+  QStringList saveAll(const QString& folder);
+
+ private:
+  WizardState& s_;
+  QLineEdit* operator_;
+  QLineEdit* location_;
+  QLabel* summary_;
+  QLabel* saved_;
+};
+
+}  // namespace magcal::ui

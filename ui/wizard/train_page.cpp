@@ -1,0 +1,158 @@
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+#include <cmath>
+
+#include "ui/time_chart.h"
+#include "ui/wizard/pages.h"
+
+namespace magcal::ui {
+
+TrainPage::TrainPage(WizardState& state)
+    : s_(state),
+      loss_(new TimeChart(tr("Training loss (mean squared correction error)"), tr("epoch"),
+                          tr("MSE (deg^2)"), this)),
+      table_(new QTableWidget(0, 4, this)),
+      status_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      retry_(new QPushButton(tr("Train again"), this)) {
+  setTitle(tr("5. Train"));
+  setSubTitle(
+      tr("A BP network learns the heading error the ellipsoid fit leaves; it is compared with "
+         "the deviation table and with no correction on held-out time blocks."));
+  trainSeries_ = loss_->addSeries(tr("training"));
+  validationSeries_ = loss_->addSeries(tr("validation"));
+  loss_->setMinimumHeight(300);
+  table_->setHorizontalHeaderLabels({tr("method"), tr("held-out RMS (deg)"),
+                                     tr("held-out max |error| (deg)"), tr("per-sample RMS (deg)")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->verticalHeader()->hide();
+  table_->setMaximumHeight(170);
+  status_->setWordWrap(true);
+  auto* row = new QHBoxLayout;
+  row->addWidget(progress_, 1);
+  row->addWidget(cancel_);
+  row->addWidget(retry_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(row);
+  layout->addWidget(loss_, 1);
+  layout->addWidget(table_);
+  layout->addWidget(status_);
+  connect(cancel_, &QPushButton::clicked, this, &TrainPage::cancel);
+  connect(retry_, &QPushButton::clicked, this, &TrainPage::start);
+  connect(&watcher_, &QFutureWatcher<void>::finished, this, &TrainPage::finished);
+}
+
+void TrainPage::initializePage() { start(); }
+
+void TrainPage::cleanupPage() {
+  cancel();
+  watcher_.waitForFinished();
+}
+
+void TrainPage::cancel() {
+  if (cancelFlag_) *cancelFlag_ = true;
+}
+
+void TrainPage::start() {
+  if (watcher_.isRunning() || !s_.headingData) return;
+  s_.models.reset();
+  s_.comparison.reset();
+  loss_->clearAll();
+  table_->setRowCount(0);
+  progress_->setRange(0, s_.settings.maxEpochs);
+  progress_->setValue(0);
+  progress_->setFormat(tr("epoch %v of at most %m"));
+  cancel_->setEnabled(true);
+  retry_->setEnabled(false);
+  status_->setText(tr("Training in the background..."));
+  neural::SplitOptions split;
+  split.blockS = s_.settings.splitBlockS;
+  split.guardS = std::min(0.5, split.blockS / 10);
+  s_.split = neural::splitByTimeBlocks(s_.headingData->t, s_.headingData->usable, split);
+  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  pending_ = std::make_shared<evaluation::HeadingModels>();
+  pendingComparison_ = std::make_shared<evaluation::HeadingComparison>();
+  error_ = std::make_shared<QString>();
+  evaluation::ComparisonOptions options;
+  options.split = split;
+  options.network.training.maxEpochs = s_.settings.maxEpochs;
+  options.network.training.cancel = cancelFlag_.get();
+  // Progress arrives on the training thread; it is posted to the page, which draws it.
+  QPointer<TrainPage> self(this);
+  options.network.training.progress = [self](const neural::TrainProgress& p) {
+    QMetaObject::invokeMethod(
+        qApp,
+        [self, p] {
+          if (!self) return;
+          self->loss_->append(self->trainSeries_, p.epoch, p.trainMse);
+          if (std::isfinite(p.validationMse))
+            self->loss_->append(self->validationSeries_, p.epoch, p.validationMse);
+          self->progress_->setValue(p.epoch);
+        },
+        Qt::QueuedConnection);
+  };
+  watcher_.setFuture(QtConcurrent::run([data = *s_.headingData, splitResult = s_.split, options,
+                                        flag = cancelFlag_, out = pending_,
+                                        cmp = pendingComparison_, err = error_] {
+    try {
+      *out = evaluation::trainHeadingModels(data, splitResult, options);
+      if (out->report.cancelled || flag->load()) {
+        *err = QStringLiteral("cancelled");
+        return;
+      }
+      *cmp = evaluation::compareHeadingMethods(data, *out, splitResult.test, 1.0);
+    } catch (const std::exception& e) {
+      *err = QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void TrainPage::finished() {
+  cancel_->setEnabled(false);
+  retry_->setEnabled(true);
+  if (!error_->isEmpty()) {
+    status_->setText(
+        tr("<b style='color:#d62728'>Training stopped:</b> %1. Press \"Train again\" to retry.")
+            .arg(error_->toHtmlEscaped()));
+    emit completeChanged();
+    return;
+  }
+  s_.models = *pending_;
+  s_.comparison = *pendingComparison_;
+  const auto& methods = s_.comparison->methods;
+  table_->setRowCount(static_cast<int>(methods.size()));
+  for (int i = 0; i < table_->rowCount(); ++i) {
+    const auto& m = methods[static_cast<std::size_t>(i)];
+    table_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(m.name)));
+    table_->setItem(i, 1, new QTableWidgetItem(QString::number(m.metrics.blocks.rmsDeg, 'f', 3)));
+    table_->setItem(i, 2,
+                    new QTableWidgetItem(QString::number(m.metrics.blocks.maxAbsDeg, 'f', 3)));
+    table_->setItem(i, 3, new QTableWidgetItem(QString::number(m.metrics.samples.rmsDeg, 'f', 3)));
+  }
+  const auto& r = s_.models->report;
+  status_->setText(
+      tr("Trained %1 epochs (%2): training MSE %3, validation MSE %4 deg^2. Held out: %5 test "
+         "samples of %6 (train %7, validation %8).")
+          .arg(r.epochs)
+          .arg(QString::fromStdString(r.stopReason))
+          .arg(r.trainMse, 0, 'g', 3)
+          .arg(r.validationMse, 0, 'g', 3)
+          .arg(s_.split.test.size())
+          .arg(s_.headingData->t.size())
+          .arg(s_.split.train.size())
+          .arg(s_.split.validation.size()));
+  s_.lossImage = loss_->grab().toImage();
+  emit completeChanged();
+}
+
+bool TrainPage::isComplete() const { return s_.models.has_value() && s_.comparison.has_value(); }
+
+}  // namespace magcal::ui

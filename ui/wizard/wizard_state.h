@@ -1,0 +1,62 @@
+#pragma once
+// What the calibration wizard's pages hand to each other: the collected samples, the fit, the
+// heading data, the trained models, the validation verdict and the write-back outcome. Owned by
+// CalibrationWizard; pages read what earlier pages produced.
+#include <QImage>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "core/calibration/fit.h"
+#include "core/evaluation/heading_comparison.h"
+#include "core/evaluation/heading_data.h"
+#include "core/neural/time_split.h"
+#include "device/writeback/write_result.h"
+#include "ui/live_dashboard.h"
+
+namespace magcal::ui {
+
+class DeviceSession;
+
+struct WizardSettings {
+  std::size_t collectTarget = 300;  ///< accepted samples for a full sphere
+  double gapsLimitPercent = 15.0;   ///< MotionCal's "send cal" gate
+  double headingSeconds = 90.0;     ///< length of the heading recording
+  int headingBinsRequired = 12;     ///< 30 deg bins of reference heading with data
+  double splitBlockS = 5.0;         ///< time-block split for training / test
+  int maxEpochs = 200;
+  double validateRmsLimitDeg = 1.5;  ///< held-out block RMS of the chosen correction
+  double validateMaxLimitDeg = 4.0;  ///< held-out block max |error|
+};
+
+struct WizardState {
+  DeviceSession* session = nullptr;
+  WizardSettings settings;
+  ExpectedField expected;
+  // Collect
+  std::vector<Eigen::Vector3d> raw, acc;  ///< accepted samples (acc may be empty)
+  bool collectionForced = false;
+  // Fit
+  std::optional<FitResult> fit;
+  bool fitVerdictOverridden = false;
+  // Heading data
+  evaluation::HeadingRecording recording;
+  std::optional<evaluation::HeadingData> headingData;
+  // Train
+  std::optional<evaluation::HeadingModels> models;
+  neural::TimeSplit split;
+  std::optional<evaluation::HeadingComparison> comparison;  ///< on the held-out test blocks
+  // Validate
+  QString chosenMethod = QStringLiteral("network");
+  bool validationPassed = false;
+  bool validationOverridden = false;  ///< the operator confirmed writing despite a fail
+  // Write
+  std::optional<device::WriteResult> writeResult;
+  std::optional<Calibration> previousCalibration, readBack;
+  QString previousCalibrationFile;
+  QString deviceIdentity;
+  // Pictures for the report, taken while their page was on screen.
+  QImage cloudImage, lossImage, errorImage;
+};
+
+}  // namespace magcal::ui
