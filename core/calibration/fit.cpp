@@ -129,6 +129,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
     // the radius near the algebraic (ellipsoid-specific) solution; the data still move the
     // directions they determine.
+    base.reportedPriors = base.priors;
     const double shapeSigma = 0.01, rSigma = 0.02;
     const fit::Theta anchor = fit::thetaFrom(*full, fit::Shape::Full);
     base.priors.mean.segment<6>(3) = anchor.segment<6>(3);
@@ -138,6 +139,10 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   if (options.expectedFieldStrength && *options.expectedFieldStrength > 0) {
     base.priors.mean(3) = *options.expectedFieldStrength;
     base.priors.sigma(3) = 0.05 * *options.expectedFieldStrength;
+    if (base.reportedPriors) {
+      base.reportedPriors->mean(3) = base.priors.mean(3);
+      base.reportedPriors->sigma(3) = base.priors.sigma(3);
+    }
   }
 
   std::vector<FitModel> models;
@@ -198,7 +203,21 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     summaries.push_back(summarise(samples, options, t.model, t.options, t.refined, obs));
   std::size_t chosen = 0;
   const double dipDeg = options.expectedDipDeg.value_or(60.0);
-  for (std::size_t i = 1; i < trials.size(); ++i) {
+  if (obs.narrow() && trials.size() > 1) {
+    // Narrow tilt: the full ellipsoid is held at the algebraic shape by priors, so it has few
+    // effective free parameters, while the simpler models are biased by any soft iron. Keep it
+    // unless a simpler model is clearly (1 %) better on held-out directions.
+    chosen = trials.size() - 1;
+    for (std::size_t i = 0; i + 1 < trials.size(); ++i) {
+      if (candidates[i].heldOutRms < 0.99 * candidates[chosen].heldOutRms) chosen = i;
+    }
+    for (std::size_t i = 0; i < trials.size(); ++i)
+      if (i != chosen)
+        candidates[i].note =
+            "refused on narrow tilt: the prior-held full model is kept unless a "
+            "simpler one is 1 % better on held-out directions";
+  }
+  for (std::size_t i = 1; i < trials.size() && !obs.narrow(); ++i) {
     const double gain = 1.0 - candidates[i].heldOutRms / candidates[chosen].heldOutRms;
     const double change =
         headingDifferenceDeg(summaries[chosen].calibration, summaries[i].calibration, dipDeg);

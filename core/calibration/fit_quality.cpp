@@ -204,9 +204,11 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
 
   // Covariance: the data information is rescaled by the noise the fit actually found.
   const fit::Matrix9 prior = fit::priorInformation(ro.priors, p);
+  const fit::Matrix9 reported = fit::priorInformation(ro.reportedPriors.value_or(ro.priors), p);
   const double sigmaHat = std::max(refined.sigmaEstimate, 1e-12 * radius);
   const double ratio = (ro.noiseSigma * ro.noiseSigma) / (sigmaHat * sigmaHat);
-  const Eigen::MatrixXd info = ((refined.information - prior) * ratio + prior).topLeftCorner(p, p);
+  const Eigen::MatrixXd info =
+      ((refined.information - prior) * ratio + reported).topLeftCorner(p, p);
   const Eigen::MatrixXd cov = info.ldlt().solve(Eigen::MatrixXd::Identity(p, p));
   r.uncertainty.covariance.topLeftCorner(p, p) = cov;
 

@@ -38,6 +38,9 @@ struct RefineOptions {
   bool robust = false;
   double noiseSigma = 1.0;  ///< weighting of the data against the priors, input units
   Priors priors;
+  /// Priors that count as information in the reported covariance (nullopt: `priors`). An anchor
+  /// derived from the same data must not shrink the uncertainty.
+  std::optional<Priors> reportedPriors;
   /// Per-sample weights (nullptr: all 1), e.g. to keep clustered samples from dominating.
   const std::vector<double>* weights = nullptr;
   int maxIterations = 60;

@@ -1,0 +1,239 @@
+// Recovery of known parameters from simulated sessions: hard iron within 3 sigma of its reported
+// uncertainty, heading error due to the calibration near the Cramer-Rao bound of
+// calibration-facts.md, limited tilt, gross outliers with the robust fit, any input unit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/calibration/fit.h"
+#include "core/common/input_error.h"
+#include "core/simulation/calibration_scenario.h"
+
+namespace magcal {
+namespace {
+
+struct SeedStats {
+  double headingRms = 0;  // RMS over seeds of the per-seed heading error RMS
+  double zRms = 0;        // RMS of hard-iron errors in units of their reported sigma
+  int beyond3Sigma = 0;
+  int checks = 0;
+  double predictedRms = 0;
+};
+
+SeedStats runSeeds(sim::ScenarioOptions so, FitOptions fo, int seeds, bool withFieldPrior = false) {
+  SeedStats s;
+  double hs = 0, zs = 0, ps = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    so.seed = static_cast<unsigned>(seed);
+    const auto data = sim::simulate(so);
+    if (withFieldPrior) fo.expectedFieldStrength = so.fieldStrength * so.unitsPerMicrotesla;
+    const FitResult r = fitCalibration(data.mag, fo);
+    const double h =
+        sim::headingErrorRmsDeg(r.calibration, data.model, so.fieldStrength, so.dipDeg);
+    hs += h * h;
+    ps += r.predictedHeadingErrorDeg * r.predictedHeadingErrorDeg;
+    for (int i = 0; i < 3; ++i) {
+      const double z =
+          (r.calibration.hardIron(i) - data.truth.hardIron(i)) / r.uncertainty.hardIron(i);
+      zs += z * z;
+      ++s.checks;
+      if (std::abs(z) > 3) ++s.beyond3Sigma;
+    }
+  }
+  s.headingRms = std::sqrt(hs / seeds);
+  s.zRms = std::sqrt(zs / s.checks);
+  s.predictedRms = std::sqrt(ps / seeds);
+  return s;
+}
+
+TEST(FitSimulated, FullSphereFullFitRecoversHardIronAndHeadingNearNoiseBound) {
+  sim::ScenarioOptions so;  // tumble, N = 1000, sigma = 0.5 uT, |B| = 50, dip 60
+  FitOptions fo;
+  fo.model = FitModel::Full;
+  const SeedStats s = runSeeds(so, fo, 40);
+  std::printf(
+      "tumble full: heading %.4f deg RMS (bound 0.096), predicted %.4f, hard-iron z RMS %.2f, "
+      "%d of %d beyond 3 sigma\n",
+      s.headingRms, s.predictedRms, s.zRms, s.beyond3Sigma, s.checks);
+  EXPECT_LT(s.headingRms, 1.2 * 0.096);
+  EXPECT_LE(s.beyond3Sigma, 2);
+  EXPECT_GT(s.zRms, 0.7);  // the reported uncertainty is honest, neither too small ...
+  EXPECT_LT(s.zRms, 1.3);  // ... nor too large
+  EXPECT_NEAR(s.predictedRms, s.headingRms, 0.35 * s.headingRms);
+}
+
+TEST(FitSimulated, AutoOnFullSphereIsAsGoodAsFull) {
+  sim::ScenarioOptions so;
+  const SeedStats s = runSeeds(so, FitOptions{}, 20);
+  std::printf("tumble auto: heading %.4f deg RMS, hard-iron z RMS %.2f\n", s.headingRms, s.zRms);
+  EXPECT_LT(s.headingRms, 1.2 * 0.096);
+  EXPECT_LE(s.beyond3Sigma, 1);
+}
+
+// calibration-facts.md: full (9) at tilt <= 30 deg, N = 1000: 0.25 deg (0.31 at N = 650).
+constexpr double kTilt30Bound650 = 0.25 * 1.2403;  // sqrt(1000 / 650)
+
+TEST(FitSimulated, LimitedTiltStaysNearTheNoiseBound) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+  const SeedStats prior = runSeeds(so, FitOptions{}, 20, true);
+  FitOptions sphere;
+  sphere.model = FitModel::Sphere;
+  const SeedStats hardIronOnly = runSeeds(so, sphere, 20);
+  std::printf(
+      "tilt30 auto N=650: heading %.4f deg RMS (no WMM), %.4f deg with WMM field strength "
+      "(9-parameter bound %.3f; sphere-only %.3f); hard-iron z RMS %.2f / %.2f, "
+      "%d / %d of %d beyond 3 sigma\n",
+      plain.headingRms, prior.headingRms, kTilt30Bound650, hardIronOnly.headingRms, plain.zRms,
+      prior.zRms, plain.beyond3Sigma, prior.beyond3Sigma, plain.checks);
+  EXPECT_LT(plain.headingRms, 1.2 * kTilt30Bound650);
+  EXPECT_LT(prior.headingRms, 1.2 * kTilt30Bound650);
+  EXPECT_LT(plain.headingRms, 0.5 * hardIronOnly.headingRms);  // the soft iron is needed
+  // Known weakness: on a cap the shape is held at the (biased) algebraic solution and the
+  // covariance does not carry that bias, so hard-iron errors are about 2.4 times the reported
+  // sigma. Guard that it does not get worse.
+  EXPECT_LT(plain.zRms, 3.0);
+}
+
+TEST(FitSimulated, LimitedTiltWarnsAndDoesNotRunAway) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  FitOptions fo;
+  fo.model = FitModel::Full;
+  const auto data = sim::simulate(so);
+  const FitResult r = fitCalibration(data.mag, fo);
+  // An unconstrained geometric fit sends the centre tens of uT away here (a flat ellipsoid).
+  EXPECT_LT((r.calibration.hardIron - data.truth.hardIron).norm(), 15.0) << r.report();
+  EXPECT_NEAR(r.calibration.fieldStrength, 50.0, 5.0);
+  bool warned = false;
+  for (const auto& w : r.verdict.warnings) warned |= w.find("narrow tilt") != std::string::npos;
+  EXPECT_TRUE(warned) << r.report();
+}
+
+TEST(FitSimulated, RobustFitWithFivePercentOutliersNearCleanFigure) {
+  sim::ScenarioOptions so;
+  const SeedStats clean = runSeeds(so, FitOptions{}, 20);
+  so.outlierFraction = 0.05;
+  FitOptions robust;
+  robust.robust = true;
+  const SeedStats r = runSeeds(so, robust, 20);
+  const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+  std::printf("outliers 5 %%: robust %.4f deg, plain %.4f deg, clean %.4f deg\n", r.headingRms,
+              plain.headingRms, clean.headingRms);
+  EXPECT_LT(r.headingRms, 1.3 * clean.headingRms);
+  EXPECT_GT(plain.headingRms, r.headingRms);  // the outliers do hurt a plain fit
+}
+
+TEST(FitSimulated, AnyInputUnitGivesTheSameCalibration) {
+  sim::ScenarioOptions so;
+  so.seed = 5;
+  const auto ut = sim::simulate(so);
+  const FitResult a = fitCalibration(ut.mag);
+  for (const double units : {10.0, 6.6667, 0.01}) {  // mG, raw counts, gauss
+    sim::ScenarioOptions s2 = so;
+    s2.unitsPerMicrotesla = units;
+    s2.unit = "other";
+    const auto d = sim::simulate(s2);
+    FitOptions fo;
+    fo.unit = "other";
+    const FitResult b = fitCalibration(d.mag, fo);
+    EXPECT_EQ(a.model, b.model);
+    EXPECT_LT((b.calibration.hardIron / units - a.calibration.hardIron).norm(), 1e-6);
+    EXPECT_NEAR(b.calibration.fieldStrength / units, a.calibration.fieldStrength, 1e-6);
+    EXPECT_LT((b.calibration.softIron - a.calibration.softIron).norm(), 1e-8);
+    EXPECT_NEAR(sim::headingErrorRmsDeg(b.calibration, d.model, 50, 60),
+                sim::headingErrorRmsDeg(a.calibration, ut.model, 50, 60), 1e-6);
+  }
+}
+
+TEST(FitSimulated, PlanarDataIsRefusedWithAReason) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Planar;
+  const auto data = sim::simulate(so);
+  FitOptions fo;
+  fo.model = FitModel::Full;
+  const FitResult r = fitCalibration(data.mag, fo);
+  EXPECT_FALSE(r.verdict.pass) << r.report();
+  bool planar = false;
+  for (const auto& w : r.verdict.warnings) planar |= w.find("planar") != std::string::npos;
+  EXPECT_TRUE(planar) << r.report();
+  EXPECT_TRUE(r.calibration.hardIron.allFinite());
+}
+
+TEST(FitSimulated, MatlabDocumentedExampleIsReproduced) {
+  // MATLAB magcal docs: centre [-50 20 100], semi-axes [30 20 50] gives expmfs 31.07.
+  std::vector<Eigen::Vector3d> d;
+  for (int i = 0; i < 500; ++i) {
+    const double z = -1.0 + 2.0 * (i + 0.5) / 500, phi = i * 2.399963229728653;
+    const Eigen::Vector3d u(std::sqrt(1 - z * z) * std::cos(phi),
+                            std::sqrt(1 - z * z) * std::sin(phi), z);
+    d.push_back(Eigen::Vector3d(-50, 20, 100) + Eigen::Vector3d(30, 20, 50).cwiseProduct(u));
+  }
+  for (FitModel m : {FitModel::Diagonal, FitModel::Full, FitModel::Auto}) {
+    FitOptions fo;
+    fo.model = m;
+    const FitResult r = fitCalibration(d, fo);
+    EXPECT_LT((r.calibration.hardIron - Eigen::Vector3d(-50, 20, 100)).norm(), 1e-6) << toString(m);
+    EXPECT_NEAR(r.calibration.fieldStrength, 31.07, 0.005) << toString(m);
+    const Eigen::Vector3d expect = Eigen::Vector3d(30, 20, 50).cwiseInverse() * std::cbrt(30000.0);
+    EXPECT_LT((r.calibration.softIron.diagonal() - expect).norm(), 1e-6) << toString(m);
+    EXPECT_LT(r.residualRms, 1e-6);
+  }
+}
+
+TEST(FitSimulated, BadInputIsRejectedWithAMessage) {
+  std::vector<Eigen::Vector3d> few(5, Eigen::Vector3d(1, 2, 3));
+  EXPECT_THROW(fitCalibration(few), InputError);
+  std::vector<Eigen::Vector3d> same(100, Eigen::Vector3d(1, 2, 3));
+  try {
+    fitCalibration(same);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("identical"), std::string::npos);
+  }
+  std::vector<Eigen::Vector3d> line;
+  for (int i = 0; i < 100; ++i) line.emplace_back(i, 2.0 * i, 3.0 * i);
+  try {
+    fitCalibration(line);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("collinear"), std::string::npos);
+  }
+  auto good = sim::simulate({}).mag;
+  good[17] = Eigen::Vector3d(1, NAN, 0);
+  try {
+    fitCalibration(good);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 18);
+  }
+  FitOptions fo;
+  fo.accelerometer.resize(3);
+  EXPECT_THROW(fitCalibration(sim::simulate({}).mag, fo), InputError);
+  EXPECT_THROW(fitModelFromString("ellipse"), std::invalid_argument);
+  EXPECT_EQ(fitModelFromString("diag"), FitModel::Diagonal);
+}
+
+TEST(FitSimulated, CancellationStopsTheFit) {
+  FitOptions fo;
+  fo.cancelled = [] { return true; };
+  EXPECT_THROW(fitCalibration(sim::simulate({}).mag, fo), std::runtime_error);
+}
+
+TEST(FitSimulated, ReportNamesModelVerdictAndUncertainty) {
+  const auto data = sim::simulate({});
+  const FitResult r = fitCalibration(data.mag);
+  const std::string text = r.report();
+  EXPECT_NE(text.find("Model: "), std::string::npos);
+  EXPECT_NE(text.find("Verdict: PASS"), std::string::npos) << text;
+  EXPECT_NE(text.find("+-"), std::string::npos);
+  EXPECT_EQ(r.candidates.size(), 3u);
+  std::printf("%s", text.c_str());
+}
+
+}  // namespace
+}  // namespace magcal
