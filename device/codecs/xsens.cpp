@@ -128,6 +128,80 @@ std::string hex4(std::uint16_t v) {
   return s;
 }
 
+// Total size of a complete, checksum-valid frame at p, or 0.
+std::size_t validFrameAt(const std::uint8_t* p, std::size_t n, std::size_t& header,
+                         std::size_t& length) {
+  if (n < 5 || p[0] != kPreamble || p[1] != kMasterBid) return 0;
+  header = 4;
+  length = p[3];
+  if (p[3] == kExtLen) {
+    if (n < 7) return 0;
+    header = 6;
+    length = bytes::be16(p + 4);
+    if (length > kMaxPayload) return 0;
+  }
+  const std::size_t total = header + length + 1;
+  if (n < total) return 0;
+  std::uint8_t sum = 0;
+  for (std::size_t i = 1; i < total; ++i) sum = static_cast<std::uint8_t>(sum + p[i]);
+  return sum == 0 ? total : 0;
+}
+
+// Whether a control message has the payload size real devices send; unknown MIDs are not.
+bool plausibleControl(std::uint8_t id, std::size_t length) {
+  switch (id) {
+    case mid::ReqDID:
+    case mid::GoToMeasurement:
+    case mid::GoToMeasurementAck:
+    case mid::ReqProductCode:
+    case mid::GoToConfig:
+    case mid::GoToConfigAck:
+    case mid::ReqData:
+    case mid::WakeUp:
+    case mid::WakeUpAck:
+    case mid::Reset:
+    case mid::ResetAck:
+      return length == 0;
+    case mid::DeviceID:
+      return length == 4 || length == 8;
+    case mid::SetBaudrate:
+    case mid::SetBaudrateAck:
+      return length <= 1;
+    case mid::ProductCode:
+      return length <= 64;
+    case mid::Error:
+    case mid::Warning:
+      return length >= 1;
+    case mid::SetOutputConfiguration:
+    case mid::OutputConfiguration:
+      return length % 4 == 0 && length <= 128;
+    default:
+      return false;
+  }
+}
+
+bool plausibleFrame(const std::uint8_t* p, std::size_t header, std::size_t length) {
+  if (p[2] != mid::MTData2) return plausibleControl(p[2], length);
+  try {
+    (void)parseMtData2(p + header, length);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+// An 8-bit sum passes for 1 in 256 false starts in garbage. A doubtful frame (unknown MID, odd
+// size) that overlaps a plausible frame starting inside it is taken to be such a false start.
+bool overlapsPlausibleFrame(const std::uint8_t* p, std::size_t n, std::size_t total) {
+  for (std::size_t j = 1; j + 1 < total; ++j) {
+    if (p[j] != kPreamble || p[j + 1] != kMasterBid) continue;
+    std::size_t header = 0, length = 0;
+    if (validFrameAt(p + j, n - j, header, length) && plausibleFrame(p + j, header, length))
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void XsensDecoder::feed(const std::uint8_t* data, std::size_t size, double hostTime) {
@@ -201,6 +275,11 @@ void XsensDecoder::parse(bool final) {
     for (std::size_t i = 1; i < total; ++i) sum = static_cast<std::uint8_t>(sum + p[i]);
     if (sum != 0) {
       ++stats_.checksumErrors;
+      dropPreamble();
+      continue;
+    }
+    if (p[2] != mid::MTData2 && !plausibleControl(p[2], length) &&
+        overlapsPlausibleFrame(p, n, total)) {
       dropPreamble();
       continue;
     }
