@@ -30,19 +30,28 @@ void DeviceRunner::stop() {
 }
 
 void DeviceRunner::send(std::vector<std::uint8_t>& bytes) {
-  if (bytes.empty()) return;
-  device::Transport* c = wire_->connection();
+  // Like a UART FIFO: bytes wait in the outbox until the link takes them, so a host that is late
+  // never sees half a frame; only whole frames are dropped once the outbox is full.
+  device::FdTransport* c = wire_->connection();
   if (!c) {
-    dropped_ += bytes.size();  // nobody attached: a UART sends into the void
+    dropped_ += bytes.size() + outbox_.size();  // nobody attached: a UART sends into the void
+    outbox_.clear();
     return;
   }
-  try {
-    c->write(bytes.data(), bytes.size(), 50);
-  } catch (const device::DisconnectedError&) {
-    wire_->dropConnection();
+  if (outbox_.size() + bytes.size() <= kOutboxLimit)
+    outbox_.insert(outbox_.end(), bytes.begin(), bytes.end());
+  else
     dropped_ += bytes.size();
+  try {
+    while (!outbox_.empty()) {
+      std::size_t n = c->writeSome(outbox_.data(), outbox_.size());
+      if (n == 0) break;
+      outbox_.erase(outbox_.begin(), outbox_.begin() + static_cast<long>(n));
+    }
   } catch (const device::TransportError&) {
-    dropped_ += bytes.size();  // the host does not read: its buffer is full
+    wire_->dropConnection();
+    dropped_ += outbox_.size();
+    outbox_.clear();
   }
 }
 
@@ -52,7 +61,7 @@ void DeviceRunner::serviceUntil(Clock::time_point due, double t) {
     auto now = Clock::now();
     if (now >= due) return;
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(due - now);
-    device::Transport* c = wire_->connection();
+    device::FdTransport* c = wire_->connection();
     if (left.count() < 1 || !c) {
       // Sub-millisecond rest (or no host): sleep instead of spinning on a shared machine.
       std::this_thread::sleep_until(c ? due : std::min(due, now + std::chrono::milliseconds(20)));

@@ -45,6 +45,8 @@ class DeviceRunner {
   std::thread thread_;
   std::atomic<bool> running_{false}, stop_{false};
   std::atomic<std::uint64_t> sent_{0}, dropped_{0};
+  static constexpr std::size_t kOutboxLimit = 1 << 16;  // ~1 s of 1 kHz mahrs frames
+  std::vector<std::uint8_t> outbox_;
 };
 
 }  // namespace magcal::sim

@@ -9,6 +9,15 @@ namespace magcal::sim {
 namespace mahrs = codec::mahrs;
 namespace motioncal = codec::motioncal;
 
+namespace {
+Eigen::Vector3f narrow(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+Eigen::Vector3d widen(const Eigen::Vector3f& v) {
+  return {static_cast<double>(v.x()), static_cast<double>(v.y()), static_cast<double>(v.z())};
+}
+}  // namespace
+
 AhrsProtocol parseAhrsProtocol(const std::string& name) {
   if (name == "mahrs") return AhrsProtocol::Mahrs;
   if (name == "motioncal") return AhrsProtocol::MotionCal;
@@ -54,22 +63,28 @@ std::vector<std::uint8_t> SimulatedAhrs::mahrsTick(double t, const AhrsReading& 
   mahrs::SensorFrame f;
   f.counter = counter_++;
   f.deviceTimeUs = static_cast<std::uint64_t>(std::llround(config_.clock.deviceTime(t) * 1e6));
-  f.mag = r.mag.cast<float>();
-  f.acc = r.acc.cast<float>();
-  f.gyr = r.gyr.cast<float>();
+  f.mag = narrow(r.mag);
+  f.acc = narrow(r.acc);
+  f.gyr = narrow(r.gyr);
   f.temperatureC = static_cast<float>(r.temperatureC);
   f.status = 0;
+  std::vector<std::uint8_t> frame = encoder_(f);
+  // The truth is what the frame carries: read the payload back rather than trust the compiler to
+  // round identically in two places (GCC 12 -O2 kept a double through float stores here).
+  const auto sent = std::get<mahrs::SensorFrame>(
+      mahrs::decodeBody(mahrs::Type::Sensor, frame.data() + mahrs::kHeaderSize,
+                        frame.size() - mahrs::kHeaderSize - mahrs::kTrailerSize));
   Sample s;
   s.hostTime = t;
-  s.deviceTime = static_cast<double>(f.deviceTimeUs) * 1e-6;
-  s.counter = f.counter;
-  s.mag = f.mag.cast<double>();
-  s.acc = f.acc.cast<double>();
-  s.gyr = f.gyr.cast<double>();
-  s.temperature = f.temperatureC;
-  s.status = f.status;
+  s.deviceTime = static_cast<double>(sent.deviceTimeUs) * 1e-6;
+  s.counter = sent.counter;
+  s.mag = widen(sent.mag);
+  s.acc = widen(sent.acc);
+  s.gyr = widen(sent.gyr);
+  s.temperature = sent.temperatureC;
+  s.status = sent.status;
   emitTruth(s);
-  return encoder_(f);
+  return frame;
 }
 
 std::vector<std::uint8_t> SimulatedAhrs::motionCalTick(double t, const AhrsReading& r) {

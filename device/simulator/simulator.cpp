@@ -100,6 +100,27 @@ std::string Simulator::describeJson() const {
     j["ahrs"] = ahrs_->address();
     j["ahrs_protocol"] = ahrs_->device().protocol();
     j["active_generation"] = activeGeneration_;
+    // What the flash held at boot, so a restart after a write (or a power loss) is checkable.
+    const FlashState& flash = static_cast<SimulatedAhrs&>(ahrs_->device()).flash().state();
+    if (!flash.active.image.empty()) {
+      try {
+        auto image =
+            codec::mahrs::decodeImage(flash.active.image.data(), flash.active.image.size());
+        j["active_calibration"] = {
+            {"hard_iron", {image.hardIron.x(), image.hardIron.y(), image.hardIron.z()}},
+            {"field_ut", image.fieldStrengthUt},
+            {"crc32", codec::crc32(flash.active.image.data(), flash.active.image.size())}};
+      } catch (const std::exception& e) {
+        j["active_calibration"] = {{"error", e.what()}};
+      }
+    }
+    if (flash.motionCalPacket.size() == codec::motioncal::kPacketSize) {
+      auto cal = codec::motioncal::decodeCalPacket(flash.motionCalPacket.data(),
+                                                   flash.motionCalPacket.size());
+      j["motioncal_calibration"] = {
+          {"hard_iron", {cal.hardIron.x(), cal.hardIron.y(), cal.hardIron.z()}},
+          {"field_ut", cal.fieldUt}};
+    }
   }
   if (reference_) {
     j["reference"] = reference_->address();

@@ -42,7 +42,7 @@ class PtyWire : public Wire {
     if (slave_ >= 0) ::close(slave_);
   }
   std::string address() const override { return path_; }
-  Transport* connection() override { return master_.get(); }
+  FdTransport* connection() override { return master_.get(); }
   void dropConnection() override {}
   void unplug() override {
     master_.reset();  // the slave's reader sees EIO / hang-up
@@ -81,7 +81,7 @@ class TcpWire : public Wire {
     if (listener_ >= 0) ::close(listener_);
   }
   std::string address() const override { return "tcp://127.0.0.1:" + std::to_string(port_); }
-  Transport* connection() override {
+  FdTransport* connection() override {
     if (!client_ && listener_ >= 0) {
       int fd = ::accept4(listener_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
       if (fd >= 0) {
@@ -106,15 +106,15 @@ class TcpWire : public Wire {
 
 class MemoryWire : public Wire {
  public:
-  MemoryWire(std::unique_ptr<Transport> end, std::string name)
+  MemoryWire(std::unique_ptr<FdTransport> end, std::string name)
       : end_(std::move(end)), name_(std::move(name)) {}
   std::string address() const override { return name_; }
-  Transport* connection() override { return end_.get(); }
+  FdTransport* connection() override { return end_.get(); }
   void dropConnection() override { end_.reset(); }
   void unplug() override { end_.reset(); }
 
  private:
-  std::unique_ptr<Transport> end_;
+  std::unique_ptr<FdTransport> end_;
   std::string name_;
 };
 
@@ -122,7 +122,7 @@ class MemoryWire : public Wire {
 
 std::unique_ptr<Wire> makePtyWire() { return std::make_unique<PtyWire>(); }
 std::unique_ptr<Wire> makeTcpWire(int port) { return std::make_unique<TcpWire>(port); }
-std::unique_ptr<Wire> makeMemoryWire(std::unique_ptr<Transport> end, std::string name) {
+std::unique_ptr<Wire> makeMemoryWire(std::unique_ptr<FdTransport> end, std::string name) {
   return std::make_unique<MemoryWire>(std::move(end), std::move(name));
 }
 

@@ -14,7 +14,7 @@ class Wire {
   /// What the host opens: "/dev/pts/7", "tcp://127.0.0.1:4000" or a pipe's name.
   [[nodiscard]] virtual std::string address() const = 0;
   /// The current connection, or nullptr while no host is attached (e.g. TCP before accept).
-  virtual device::Transport* connection() = 0;
+  virtual device::FdTransport* connection() = 0;
   /// The current host went away (TCP): forget it and wait for the next one.
   virtual void dropConnection() = 0;
   /// Simulated unplug / power loss: the link goes away for good.
@@ -27,7 +27,7 @@ std::unique_ptr<Wire> makePtyWire();
 /// Listens on 127.0.0.1:port (0 = any free port); throws TransportError.
 std::unique_ptr<Wire> makeTcpWire(int port);
 /// Wraps one end of device::makeMemoryPipe().
-std::unique_ptr<Wire> makeMemoryWire(std::unique_ptr<device::Transport> deviceEnd,
+std::unique_ptr<Wire> makeMemoryWire(std::unique_ptr<device::FdTransport> deviceEnd,
                                      std::string name);
 
 }  // namespace magcal::sim

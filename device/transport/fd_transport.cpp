@@ -108,3 +108,19 @@ void FdTransport::write(const std::uint8_t* data, std::size_t size, int timeoutM
 }
 
 }  // namespace magcal::device
+
+namespace magcal::device {
+
+std::size_t FdTransport::writeSome(const std::uint8_t* data, std::size_t size) {
+  if (closed_) throw DisconnectedError(name_ + ": port was closed");
+  ssize_t n = ::send(fd_, data, size, MSG_NOSIGNAL | MSG_DONTWAIT);
+  if (n < 0 && errno == ENOTSOCK) n = ::write(fd_, data, size);
+  if (n >= 0) return static_cast<std::size_t>(n);
+  int e = errno;
+  if (e == EAGAIN || e == EINTR) return 0;
+  if (e == EIO || e == EPIPE || e == ECONNRESET || e == ENXIO || e == ENODEV)
+    throw DisconnectedError(name_ + ": write failed, device is gone (" + std::strerror(e) + ")");
+  throw TransportError(name_ + ": write failed: " + std::strerror(e));
+}
+
+}  // namespace magcal::device

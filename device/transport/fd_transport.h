@@ -22,6 +22,9 @@ class FdTransport : public Transport {
   void write(const std::uint8_t* data, std::size_t size, int timeoutMs) override;
   using Transport::write;
   void close() override;
+  /// Writes what fits now without waiting; returns the count (0 when the peer's buffer is full).
+  /// Throws DisconnectedError / TransportError like write().
+  std::size_t writeSome(const std::uint8_t* data, std::size_t size);
 
   [[nodiscard]] int fd() const { return fd_; }
 
