@@ -122,3 +122,41 @@ void BM_ResyncOnNoise(benchmark::State& state) {
 BENCHMARK(BM_ResyncOnNoise)->ArgsProduct({{4096}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+// Soak: Xsens frames with garbage and frequent false starts (FA FF + random) between them; the
+// 8-bit checksum lets 1 in 256 false starts pass, so this counts the intact frames still lost.
+void BM_XsensFalseStartSoak(benchmark::State& state) {
+  double sent = 0, lost = 0;
+  unsigned seed = 0;
+  for (auto _ : state) {
+    std::mt19937 rng(++seed);
+    std::uniform_int_distribution<int> byte(0, 255), gap(0, 40), coin(0, 9);
+    std::vector<std::uint8_t> s;
+    constexpr int kFrames = 1500;
+    for (int i = 0; i < kFrames; ++i) {
+      for (int k = gap(rng); k > 0; --k) s.push_back(static_cast<std::uint8_t>(byte(rng)));
+      if (coin(rng) == 0) {
+        s.push_back(0xFA);
+        s.push_back(0xFF);
+        for (int k = 0; k < 6; ++k) s.push_back(static_cast<std::uint8_t>(byte(rng)));
+      }
+      xsens::DataPacket p;
+      p.packetCounter = static_cast<std::uint16_t>(i);
+      p.mag = Eigen::Vector3d(1, 2, 3);
+      const auto f = xsens::encodeMtData2(p);
+      s.insert(s.end(), f.begin(), f.end());
+    }
+    xsens::XsensDecoder d;
+    int ok = 0;
+    d.setSampleHandler([&](const magcal::Sample& x) { ok += x.mag.has_value(); });
+    d.feed(s.data(), s.size(), 0.0);
+    d.finish();
+    sent += kFrames;
+    lost += kFrames - ok;
+  }
+  state.counters["sent"] = sent;
+  state.counters["lost"] = lost;
+}
+BENCHMARK(BM_XsensFalseStartSoak)->Iterations(200)->Unit(benchmark::kMillisecond);
+}  // namespace

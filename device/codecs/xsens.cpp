@@ -193,8 +193,10 @@ bool plausibleFrame(const std::uint8_t* p, std::size_t header, std::size_t lengt
 // An 8-bit sum passes for 1 in 256 false starts in garbage. A doubtful frame (unknown MID, odd
 // size) that overlaps a plausible frame starting inside it is taken to be such a false start.
 bool overlapsPlausibleFrame(const std::uint8_t* p, std::size_t n, std::size_t total) {
-  for (std::size_t j = 1; j + 1 < total; ++j) {
+  int candidates = 0;  // bounded, so a crafted frame full of preambles cannot stall the decoder
+  for (std::size_t j = 1; j + 1 < total && candidates < 32; ++j) {
     if (p[j] != kPreamble || p[j + 1] != kMasterBid) continue;
+    ++candidates;
     std::size_t header = 0, length = 0;
     if (validFrameAt(p + j, n - j, header, length) && plausibleFrame(p + j, header, length))
       return true;
