@@ -8,6 +8,7 @@
 
 #include "app/magcal/arguments.h"
 #include "app/magcal/command_registry.h"
+#include "app/magcal/commands/simulate_heading.h"
 #include "core/io/atomic_write.h"
 #include "core/io/magnetometer_reader.h"
 #include "core/simulation/calibration_scenario.h"
@@ -100,11 +101,18 @@ int simulateCalibration(const SimulateRequest& request) {
   return kOk;
 }
 
+int simulateHeading(const SimulateRequest& r) {
+  return simulateHeadingScenario(r.args, r.scenario, r.dataPath, r.truthPath);
+}
+
 const std::map<std::string, std::function<int(const SimulateRequest&)>>& scenarios() {
   static const std::map<std::string, std::function<int(const SimulateRequest&)>> table = {
       {"tumble", simulateCalibration},
       {"tilt30", simulateCalibration},
       {"planar", simulateCalibration},
+      {"walk", simulateHeading},  // heading scenarios: simulate_heading.cpp
+      {"walk-linear", simulateHeading},
+      {"turntable", simulateHeading},
   };
   return table;
 }
@@ -112,7 +120,8 @@ const std::map<std::string, std::function<int(const SimulateRequest&)>>& scenari
 // Options of every scenario; a scenario ignores those it has no use for.
 const std::set<std::string> kValueOptions = {
     "--scenario", "--samples", "--noise",         "--seed", "--outliers", "--field", "--dip",
-    "--max-tilt", "--unit",    "--counts-per-ut", "-o",     "--output",   "--truth"};
+    "--max-tilt", "--unit",    "--counts-per-ut", "-o",     "--output",   "--truth",
+    "--duration", "--lag"};
 
 int runSimulate(const std::vector<std::string>& argv) {
   const Arguments args(argv, kValueOptions, {});
@@ -133,11 +142,14 @@ int runSimulate(const std::vector<std::string>& argv) {
 
 MAGCAL_REGISTER_COMMAND(Command{
     "simulate", "simulated recording from a known error model, truth beside it",
-    "usage: magcal simulate --scenario tumble|tilt30|planar [--samples N] [--noise UT]\n"
+    "usage: magcal simulate --scenario tumble|tilt30|planar|walk|walk-linear|turntable\n"
+    "                       [--samples N] [--noise UT]\n"
     "                       [--seed S] -o DATA.csv --truth TRUTH.json\n"
     "  more: [--outliers FRACTION] [--unit uT|mG|G|nT|counts] [--counts-per-ut K]\n"
     "        [--field UT] [--dip DEG] [--max-tilt DEG]\n"
-    "  DATA.csv: sample, mx,my,mz (unit in the header), acc_x..z, heading_deg, outlier.",
+    "  DATA.csv: sample, mx,my,mz (unit in the header), acc_x..z, heading_deg, outlier.\n"
+    "  walk, walk-linear, turntable: [--duration S] [--lag S]; DATA.csv has t, mag_x..z,\n"
+    "  acc_x..z, gyr_x..z, ref_heading_deg and the true heading, roll and pitch.",
     runSimulate});
 
 }  // namespace magcal::cli
