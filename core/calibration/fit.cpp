@@ -102,7 +102,8 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   auto sphere = sphereFromScatter(scatter, norm);
   if (!sphere) throw InputError("samples", 0, "no sphere fits the samples (degenerate geometry)");
   // Clustered samples (long rests in one pose) would pull the fit towards that pose.
-  const std::vector<double> weights = declusteringWeights(samples, sphere->hardIron);
+  const std::vector<int> regions = regionsOf(samples, sphere->hardIron);
+  const std::vector<double> weights = declusteringWeights(regions);
   const Scatter weighted = weights.empty() ? scatter : scatterOf(samples, norm, &weights);
   if (!weights.empty())
     if (auto s = sphereFromScatter(weighted, norm)) sphere = s;
@@ -164,8 +165,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     std::shuffle(foldOfRegion.begin(), foldOfRegion.end(), rng);
     folds.resize(samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i)
-      folds[i] =
-          foldOfRegion[static_cast<std::size_t>(coverageRegion(samples[i] - sphere->hardIron))];
+      folds[i] = foldOfRegion[static_cast<std::size_t>(regions[i])];
   }
 
   struct Trial {
@@ -200,7 +200,13 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   // parameters only add variance).
   std::vector<FitResult> summaries;
   for (const auto& t : trials)
-    summaries.push_back(summarise(samples, options, t.model, t.options, t.refined, obs));
+    summaries.push_back(summarise(samples, options, t.model, t.options, t.refined, obs, false));
+  // MotionCal's gaps figure of the directions about the sphere centre: an empty region counts
+  // 1, one sample 0.2, two samples 0.01.
+  std::array<int, 100> perRegion{};
+  for (int r : regions) ++perRegion[static_cast<std::size_t>(r)];
+  double gapsPercent = 0;
+  for (int c : perRegion) gapsPercent += c == 0 ? 1.0 : c == 1 ? 0.2 : c == 2 ? 0.01 : 0.0;
   std::size_t chosen = 0;
   const double dipDeg = options.expectedDipDeg.value_or(60.0);
   if (obs.narrow() && trials.size() > 1) {
@@ -222,15 +228,16 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     const double change =
         headingDifferenceDeg(summaries[chosen].calibration, summaries[i].calibration, dipDeg);
     const double noise = 2.0 * summaries[i].predictedHeadingErrorDeg;
-    // With less than half of the sphere regions covered the richer model extrapolates; it then
-    // has to earn its place by a large held-out gain (10 %), not a marginal one.
-    const double covered = summaries[0].coverage.fraction;
-    const double required = covered < 0.5 ? 0.10 : 0.01;
-    if (covered < 0.5 && gain > 0.01 && gain <= required) {
-      candidates[i].note = "refused: coverage " + std::to_string(static_cast<int>(100 * covered)) +
-                           " % of the sphere regions does not support a " +
+    // With more than 40 % gaps (MotionCal wants < 15 %) a richer model extrapolates into
+    // directions it has not seen; it then has to earn its place by a large held-out gain
+    // (10 %), not a marginal one.
+    const bool sparse = gapsPercent > 40.0;
+    const double required = sparse ? 0.10 : 0.01;
+    if (sparse && gain > 0.01 && gain <= required) {
+      candidates[i].note = "refused: " + std::to_string(static_cast<int>(gapsPercent)) +
+                           " % coverage gaps do not support a " +
                            std::to_string(static_cast<int>(std::round(100 * gain))) +
-                           " % held-out gain (needs 10 % below half coverage)";
+                           " % held-out gain (needs 10 % above 40 % gaps)";
       continue;
     }
     if (gain > required && change > noise) {
@@ -250,7 +257,8 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   if (candidates[chosen].note.empty() || candidates[chosen].note.rfind("replaced", 0) == 0)
     candidates[chosen].note = "chosen";
 
-  FitResult result = std::move(summaries[chosen]);
+  const Trial& t = trials[chosen];
+  FitResult result = summarise(samples, options, t.model, t.options, t.refined, obs);
   result.candidates = std::move(candidates);
   return result;
 }

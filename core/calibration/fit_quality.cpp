@@ -105,22 +105,24 @@ double headingDifferenceDeg(const Calibration& other, const Calibration& referen
   return std::sqrt(ss / 360) * kDeg;
 }
 
-std::vector<double> declusteringWeights(const std::vector<Eigen::Vector3d>& samples,
-                                        const Eigen::Vector3d& centre) {
+std::vector<int> regionsOf(const std::vector<Eigen::Vector3d>& samples,
+                           const Eigen::Vector3d& centre) {
   std::vector<int> region(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) region[i] = coverageRegion(samples[i] - centre);
+  return region;
+}
+
+std::vector<double> declusteringWeights(const std::vector<int>& region) {
   std::array<int, 100> counts{};
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    region[i] = coverageRegion(samples[i] - centre);
-    ++counts[static_cast<std::size_t>(region[i])];
-  }
+  for (int r : region) ++counts[static_cast<std::size_t>(r)];
   std::vector<int> occupied;
   for (int c : counts)
     if (c > 0) occupied.push_back(c);
   std::nth_element(occupied.begin(), occupied.begin() + occupied.size() / 2, occupied.end());
   const double cap = 2.0 * occupied[occupied.size() / 2];
   bool any = false;
-  std::vector<double> w(samples.size(), 1.0);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
+  std::vector<double> w(region.size(), 1.0);
+  for (std::size_t i = 0; i < region.size(); ++i) {
     const int c = counts[static_cast<std::size_t>(region[i])];
     if (c > cap) {
       w[i] = cap / c;
@@ -158,7 +160,7 @@ Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
 
 FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
                     FitModel model, const fit::RefineOptions& ro, const fit::Refined& refined,
-                    const Observability& obs) {
+                    const Observability& obs, bool withSampleStatistics) {
   FitResult r;
   const fit::Shape shape = ro.shape;
   const int p = fit::parameterCount(shape);
@@ -180,27 +182,32 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
 
   // Residual and magnitude statistics (residual in det-pinned input units).
   std::vector<Eigen::Vector3d> calibrated;
-  calibrated.reserve(samples.size());
-  double sumRaw = 0, sumRaw2 = 0, sumCal = 0, sumCal2 = 0, ss = 0;
-  for (const auto& m : samples) {
-    const Eigen::Vector3d cal = r.calibration.apply(m);
-    calibrated.push_back(cal);
-    const double a = m.norm(), b = cal.norm();
-    sumRaw += a;
-    sumRaw2 += a * a;
-    sumCal += b;
-    sumCal2 += b * b;
-    ss += (b - radius) * (b - radius);
+  if (withSampleStatistics) {
+    calibrated.reserve(samples.size());
+    double sumRaw = 0, sumRaw2 = 0, sumCal = 0, sumCal2 = 0, ss = 0;
+    for (const auto& m : samples) {
+      const Eigen::Vector3d cal = r.calibration.apply(m);
+      calibrated.push_back(cal);
+      const double a = m.norm(), b = cal.norm();
+      sumRaw += a;
+      sumRaw2 += a * a;
+      sumCal += b;
+      sumCal2 += b * b;
+      ss += (b - radius) * (b - radius);
+    }
+    const double n = static_cast<double>(samples.size());
+    auto stdOf = [n](double s, double s2) {
+      return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
+    };
+    r.magnitudeSpreadBefore = stdOf(sumRaw, sumRaw2);
+    r.magnitudeSpreadAfter = stdOf(sumCal, sumCal2);
+    r.residualRms = std::sqrt(ss / n);
+    r.residualRmsPercent = 100.0 * r.residualRms / radius;
+    r.coverage = computeCoverage(calibrated, radius);
+  } else {
+    r.residualRms = refined.residualRms * c;
+    r.residualRmsPercent = 100.0 * r.residualRms / radius;
   }
-  const double n = static_cast<double>(samples.size());
-  auto stdOf = [n](double s, double s2) {
-    return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
-  };
-  r.magnitudeSpreadBefore = stdOf(sumRaw, sumRaw2);
-  r.magnitudeSpreadAfter = stdOf(sumCal, sumCal2);
-  r.residualRms = std::sqrt(ss / n);
-  r.residualRmsPercent = 100.0 * r.residualRms / radius;
-  r.coverage = computeCoverage(calibrated, radius);
 
   // Covariance: the data information is rescaled by the noise the fit actually found.
   const fit::Matrix9 prior = fit::priorInformation(ro.priors, p);
@@ -243,6 +250,7 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
   r.physical.gammaSigmaDeg = sd(18) * kDeg;
   r.predictedHeadingErrorDeg = std::sqrt(var.tail<kHeadings>().mean()) * kDeg;
 
+  if (!withSampleStatistics) return r;
   // Verdict: reasons fail the calibration, warnings inform.
   Verdict& v = r.verdict;
   const std::string u = " " + options.unit;

@@ -28,11 +28,17 @@ double headingDifferenceDeg(const Calibration& other, const Calibration& referen
 /// Weights that keep clustered samples (a unit resting in one pose) from dominating the fit:
 /// samples in a coverage region holding more than twice the median count of the occupied
 /// regions share the weight of that many. Empty when every weight would be 1.
-std::vector<double> declusteringWeights(const std::vector<Eigen::Vector3d>& samples,
-                                        const Eigen::Vector3d& centre);
+std::vector<double> declusteringWeights(const std::vector<int>& regions);
 
+/// Coverage region (0..99) of every sample about a centre.
+std::vector<int> regionsOf(const std::vector<Eigen::Vector3d>& samples,
+                           const Eigen::Vector3d& centre);
+
+/// withSampleStatistics = false skips the pass over the samples (residual, spread, coverage,
+/// dip check): enough to compare candidates by their calibration and predicted heading error.
 FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
                     FitModel model, const fit::RefineOptions& refineOptions,
-                    const fit::Refined& refined, const Observability& observability);
+                    const fit::Refined& refined, const Observability& observability,
+                    bool withSampleStatistics = true);
 
 }  // namespace magcal

@@ -57,6 +57,16 @@ inline double residualAndJacobian(const Eigen::Matrix3d& w, const Theta& theta,
   return n - theta(3);
 }
 
+// h += w j j^T on the lower triangle; plain loops beat Eigen's rankUpdate at these sizes.
+template <int P>
+inline void rankOne(Eigen::Matrix<double, P, P>& h, const Eigen::Matrix<double, P, 1>& j,
+                    double w) {
+  for (int a = 0; a < P; ++a) {
+    const double wa = w * j(a);
+    for (int b = 0; b <= a; ++b) h(a, b) += wa * j(b);
+  }
+}
+
 // Adds sample i to the normal equations.
 template <int P>
 inline void addSample(Normal<P>& ne, const Eigen::Matrix3d& w, const Theta& theta,
@@ -69,7 +79,7 @@ inline void addSample(Normal<P>& ne, const Eigen::Matrix3d& w, const Theta& thet
   const double sw = o.weights ? (*o.weights)[i] : 1.0;
   ne.cost += sw * rho;
   const double ws = sw * wt * loss.invSigma2;
-  ne.h.template selfadjointView<Eigen::Lower>().rankUpdate(j, ws);
+  rankOne<P>(ne.h, j, ws);
   ne.g.noalias() += (ws * r) * j;
 }
 
@@ -105,8 +115,9 @@ bool plausible(const Theta& theta, Shape shape) {
 
 double robustSigma(const std::vector<Eigen::Vector3d>& samples, const Theta& theta, Shape shape) {
   std::vector<double> r(samples.size());
+  const Eigen::Matrix3d w = softIronOf(theta, shape);
   for (std::size_t i = 0; i < samples.size(); ++i)
-    r[i] = std::abs(residualOf(theta, shape, samples[i]));
+    r[i] = std::abs((w * (samples[i] - theta.head<3>())).norm() - theta(3));
   auto mid = r.begin() + static_cast<long>(r.size() / 2);
   std::nth_element(r.begin(), mid, r.end());
   return 1.4826 * *mid;
@@ -149,9 +160,9 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
           current = next;
           accepted = true;
           lambda = std::max(lambda * 0.2, 1e-12);
-          if (gain <= 1e-12 * current.cost + 1e-300 ||
+          if (gain <= 1e-10 * current.cost + 1e-300 ||
               step.norm() <= 1e-12 * (1.0 + theta.head<P>().norm())) {
-            termination = "converged (cost change below 1e-12)";
+            termination = "converged (relative cost change below 1e-10)";
             break;
           }
         }
@@ -170,8 +181,9 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
   // Final statistics (unweighted RMS, weighted sigma, count of down-weighted samples).
   double ss = 0, wss = 0, wsum = 0;
   double rho, wt;
+  const Eigen::Matrix3d wFinal = softIronOf(theta, options.shape);
   for (const auto& m : samples) {
-    const double r = residualOf(theta, options.shape, m);
+    const double r = (wFinal * (m - theta.head<3>())).norm() - theta(3);
     loss.eval(r, rho, wt);
     const double sw = options.weights ? (*options.weights)[&m - samples.data()] : 1.0;
     ss += r * r;
@@ -219,7 +231,8 @@ CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
     const Eigen::Vector3d& m = samples[i];
     const double r =
         std::min(std::abs((ws[k] * (m - thetas[k].head<3>())).norm() - thetas[k](3)), clip);
-    const double r0 = std::min(std::abs(residualOf(fit.theta, options.shape, m)), clip);
+    const double r0 =
+        std::min(std::abs((w * (m - fit.theta.head<3>())).norm() - fit.theta(3)), clip);
     const double sw = options.weights ? (*options.weights)[i] : 1.0;
     held += sw * r * r;
     train += sw * r0 * r0;
