@@ -46,11 +46,18 @@ void validate(const std::vector<Eigen::Vector3d>& samples, const FitOptions& opt
     throw InputError("accelerometer", 0,
                      "has " + std::to_string(options.accelerometer.size()) +
                          " samples, the magnetometer " + std::to_string(samples.size()));
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& m : samples) mean += m;
-  mean /= static_cast<double>(samples.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& m : samples) cov += (m - mean) * (m - mean).transpose();
+  // One pass: mean and scatter about the first sample (shifted for numerical safety).
+  const Eigen::Vector3d origin = samples.front();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  for (const auto& m : samples) {
+    const Eigen::Vector3d d = m - origin;
+    sum += d;
+    outer += d * d.transpose();
+  }
+  const double count = static_cast<double>(samples.size());
+  const Eigen::Vector3d mean = origin + sum / count;
+  const Eigen::Matrix3d cov = outer - sum * sum.transpose() / count;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d ev = eig.eigenvalues();
   if (!(ev(2) > 1e-300) || ev(2) <= 1e-20 * mean.squaredNorm() * samples.size())

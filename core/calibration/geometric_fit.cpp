@@ -33,6 +33,9 @@ struct Normal {
   Eigen::Matrix<double, P, P> h = Eigen::Matrix<double, P, P>::Zero();
   Eigen::Matrix<double, P, 1> g = Eigen::Matrix<double, P, 1>::Zero();
   double cost = 0.0;
+  // Residual statistics at the same point, so no separate pass is needed for them.
+  double ss = 0.0, wss = 0.0, wsum = 0.0;
+  std::size_t downweighted = 0;
 };
 
 // Jacobian of r = |W(m - b)| - R with respect to the first P entries of theta.
@@ -78,6 +81,10 @@ inline void addSample(Normal<P>& ne, const Eigen::Matrix3d& w, const Theta& thet
   loss.eval(r, rho, wt);
   const double sw = o.weights ? (*o.weights)[i] : 1.0;
   ne.cost += sw * rho;
+  ne.ss += r * r;
+  ne.wss += sw * wt * r * r;
+  ne.wsum += sw * wt;
+  if (wt < 0.5) ++ne.downweighted;
   const double ws = sw * wt * loss.invSigma2;
   rankOne<P>(ne.h, j, ws);
   ne.g.noalias() += (ws * r) * j;
@@ -132,6 +139,7 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
   const int rounds = options.robust ? 4 : 1;
   int totalIterations = 0;
   std::string termination = "iteration limit";
+  Normal<P> last;
   for (int round = 0; round < rounds; ++round) {
     if (options.robust) {
       out.robustScale = std::max(robustSigma(samples, theta, options.shape), 1e-9 * theta(3));
@@ -177,20 +185,12 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
     }
     out.information.setZero();
     out.information.topLeftCorner<P, P>() = current.h;
+    last = current;
   }
-  // Final statistics (unweighted RMS, weighted sigma, count of down-weighted samples).
-  double ss = 0, wss = 0, wsum = 0;
-  double rho, wt;
-  const Eigen::Matrix3d wFinal = softIronOf(theta, options.shape);
-  for (const auto& m : samples) {
-    const double r = (wFinal * (m - theta.head<3>())).norm() - theta(3);
-    loss.eval(r, rho, wt);
-    const double sw = options.weights ? (*options.weights)[&m - samples.data()] : 1.0;
-    ss += r * r;
-    wss += sw * wt * r * r;
-    wsum += sw * wt;
-    if (wt < 0.5) ++out.downweighted;
-  }
+  // Final statistics (unweighted RMS, weighted sigma, count of down-weighted samples) come
+  // from the last accumulation, which is at the final theta.
+  const double ss = last.ss, wss = last.wss, wsum = last.wsum;
+  out.downweighted = last.downweighted;
   const double n = static_cast<double>(samples.size());
   out.residualRms = std::sqrt(ss / n);
   out.sigmaEstimate = std::sqrt(wss / std::max(1.0, wsum - P));
