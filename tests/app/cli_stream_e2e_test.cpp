@@ -2,6 +2,9 @@
 // into CSV, and every decoded row equals what the simulator says it sent (its --truth files).
 #include <gtest/gtest.h>
 
+#include <pty.h>
+#include <termios.h>
+
 #include <cmath>
 
 #include "device_e2e_support.h"
@@ -123,4 +126,40 @@ TEST(CliStreamE2e, BadProtocolAndMissingPortAreReported) {
             1)
       << log;
   EXPECT_NE(log.find("/dev/pts/99999"), std::string::npos) << log;
+}
+
+TEST(CliStreamE2e, NmeaHeadingSentencesFromAPty) {
+  // No simulated device speaks NMEA: write gpsd's example sentences into a raw pty ourselves.
+  int master = -1, slave = -1;
+  char name[128];
+  termios raw{};
+  ::cfmakeraw(&raw);
+  ASSERT_EQ(::openpty(&master, &slave, name, &raw, nullptr), 0);
+  const std::string dir = e2e::tempDir(), out = dir + "/nmea.csv";
+  std::thread writer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // after magcal opened the port
+    const std::string text =
+        "$HEHDT,341.8,T*21\r\n$APHDM,218.634,M*39\r\n$HEHDT,341.8,T*22\r\n"
+        "garbage$HEHDT,123.4,T*2B\r\n";
+    for (int i = 0; i < 3; ++i) {
+      [[maybe_unused]] auto n = ::write(master, text.data(), text.size());
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  std::string log;
+  int rc = e2e::run(e2e::bin("magcal") + " stream --protocol nmea --port " + name +
+                        " --duration 2 --output " + out,
+                    &log);
+  writer.join();
+  ::close(master);
+  ::close(slave);
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("checksum errors 3"), std::string::npos) << log;  // the *22 sentence, 3 times
+  auto csv = e2e::readCsv(out);
+  const int heading = csv.column("heading_deg");
+  ASSERT_GE(heading, 0) << log;
+  ASSERT_EQ(csv.rows.size(), 9u) << log;
+  EXPECT_DOUBLE_EQ(csv.rows[0][heading], 341.8);
+  EXPECT_DOUBLE_EQ(csv.rows[1][heading], 218.634);
+  EXPECT_DOUBLE_EQ(csv.rows[2][heading], 123.4);
 }

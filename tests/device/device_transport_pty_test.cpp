@@ -10,6 +10,7 @@
 
 #include "device/transport/open_transport.h"
 #include "device/transport/posix_tty_transport.h"
+#include "device/transport/serial_port_transport.h"
 
 using namespace magcal::device;
 
@@ -146,4 +147,18 @@ TEST(DeviceTransportPty, RegularFileIsNotATerminal) {
     EXPECT_NE(std::string(e.what()).find("not a terminal"), std::string::npos) << e.what();
   }
   ::unlink(path);
+}
+
+TEST(DeviceTransportPty, LibserialportRefusesPtysWithAReason) {
+  Pty pty;
+  try {
+    SerialPortTransport::open(pty.path, 115200);
+    FAIL() << "libserialport opened a pty";
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find(pty.path), std::string::npos) << e.what();
+  }
+  for (const auto& port : listSerialPorts()) {  // whatever this machine has, never a pty
+    EXPECT_EQ(port.name.rfind("/dev/", 0), 0u) << port.name;
+    EXPECT_EQ(port.name.find("/dev/pts/"), std::string::npos) << port.name;
+  }
 }
