@@ -26,10 +26,10 @@ FitModel fitModelFromString(const std::string& text);
 
 struct FitOptions {
   FitModel model = FitModel::Auto;
-  bool robust = false;                          ///< Huber IRLS against transients and outliers
+  bool robust = false;  ///< Cauchy M-estimator (IRLS) against transients, outliers
   std::optional<double> expectedFieldStrength;  ///< |B| from the world magnetic model, input units
-  std::optional<double> expectedDipDeg;         ///< inclination from WMM (used with accelerometer)
-  std::vector<Eigen::Vector3d> accelerometer;  ///< optional, one per sample, for the dip constraint
+  std::optional<double> expectedDipDeg;  ///< inclination from WMM: heading prediction, dip check
+  std::vector<Eigen::Vector3d> accelerometer;  ///< optional, one per sample: dip consistency check
   unsigned seed = 1;                           ///< cross-validation folds
   std::function<bool()> cancelled;             ///< optional, polled in long loops
   std::string unit = "uT";  ///< unit of the samples ("uT", "mG", "G", "counts", ...)
