@@ -188,6 +188,10 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     const EllipsoidEstimate& start = model == FitModel::Sphere     ? *sphere
                                      : model == FitModel::Diagonal ? *diagonal
                                                                    : *full;
+    if (!folds.empty()) {
+      ro.folds = &folds;
+      ro.foldCount = kFolds;
+    }
     fit::Refined refined = fit::refine(samples, fit::thetaFrom(start, ro.shape), ro);
     ModelCandidate c;
     c.model = model;

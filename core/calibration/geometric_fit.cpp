@@ -92,9 +92,26 @@ inline void addSample(Normal<P>& ne, const Eigen::Matrix3d& w, const Theta& thet
 
 template <int P>
 Normal<P> accumulate(const std::vector<Eigen::Vector3d>& samples, const Theta& theta,
-                     const RefineOptions& o, const Loss& loss) {
+                     const RefineOptions& o, const Loss& loss,
+                     std::vector<Normal<P>>* perFold = nullptr) {
   Normal<P> ne;
   const Eigen::Matrix3d w = softIronOf(theta, o.shape);
+  if (o.folds && perFold) {
+    perFold->assign(static_cast<std::size_t>(o.foldCount), Normal<P>{});
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      addSample<P>((*perFold)[(*o.folds)[i]], w, theta, samples, i, o, loss);
+    for (auto& f : *perFold) {
+      f.h = f.h.template selfadjointView<Eigen::Lower>();
+      ne.h += f.h;
+      ne.g += f.g;
+      ne.cost += f.cost;
+      ne.ss += f.ss;
+      ne.wss += f.wss;
+      ne.wsum += f.wsum;
+      ne.downweighted += f.downweighted;
+    }
+    return ne;
+  }
   for (std::size_t i = 0; i < samples.size(); ++i) addSample<P>(ne, w, theta, samples, i, o, loss);
   ne.h = ne.h.template selfadjointView<Eigen::Lower>();
   return ne;
@@ -146,7 +163,8 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
       loss.robust = true;
       loss.scale = kCauchy * out.robustScale;
     }
-    auto current = accumulate<P>(samples, theta, options, loss);
+    std::vector<Normal<P>> currentFolds, trialFolds;
+    auto current = accumulate<P>(samples, theta, options, loss, &currentFolds);
     addPriors<P>(current, theta, options.priors);
     double lambda = 1e-4;
     termination = "iteration limit";
@@ -160,12 +178,13 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
       trial.head<P>() += step;
       bool accepted = false;
       if (step.allFinite() && plausible(trial, options.shape)) {
-        auto next = accumulate<P>(samples, trial, options, loss);
+        auto next = accumulate<P>(samples, trial, options, loss, &trialFolds);
         addPriors<P>(next, trial, options.priors);
         if (next.cost <= current.cost) {
           const double gain = current.cost - next.cost;
           theta = trial;
           current = next;
+          currentFolds.swap(trialFolds);
           accepted = true;
           lambda = std::max(lambda * 0.2, 1e-12);
           if (gain <= 1e-10 * current.cost + 1e-300 ||
@@ -186,6 +205,12 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
     out.information.setZero();
     out.information.topLeftCorner<P, P>() = current.h;
     last = current;
+    out.foldInformation.assign(currentFolds.size(), Matrix9::Zero());
+    out.foldGradient.assign(currentFolds.size(), Theta::Zero());
+    for (std::size_t k = 0; k < currentFolds.size(); ++k) {
+      out.foldInformation[k].topLeftCorner<P, P>() = currentFolds[k].h;
+      out.foldGradient[k].head<P>() = currentFolds[k].g;
+    }
   }
   // Final statistics (unweighted RMS, weighted sigma, count of down-weighted samples) come
   // from the last accumulation, which is at the final theta.
@@ -212,8 +237,16 @@ CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
   }
   std::vector<Normal<P>> perFold(static_cast<std::size_t>(foldCount));
   const Eigen::Matrix3d w = softIronOf(fit.theta, options.shape);
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    addSample<P>(perFold[folds[i]], w, fit.theta, samples, i, options, loss);
+  if (fit.foldInformation.size() == perFold.size()) {
+    // The last LM pass kept them (same point, same loss).
+    for (int k = 0; k < foldCount; ++k) {
+      perFold[k].h = fit.foldInformation[k].topLeftCorner<P, P>();
+      perFold[k].g = fit.foldGradient[k].head<P>();
+    }
+  } else {
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      addSample<P>(perFold[folds[i]], w, fit.theta, samples, i, options, loss);
+  }
   const Eigen::Matrix<double, P, P> total = fit.information.topLeftCorner<P, P>();
   std::vector<Theta> thetas(static_cast<std::size_t>(foldCount), fit.theta);
   std::vector<Eigen::Matrix3d> ws(static_cast<std::size_t>(foldCount));

@@ -41,6 +41,10 @@ struct RefineOptions {
   /// Priors that count as information in the reported covariance (nullopt: `priors`). An anchor
   /// derived from the same data must not shrink the uncertainty.
   std::optional<Priors> reportedPriors;
+  /// Cross-validation fold of every sample (nullptr: none); the LM pass then also keeps the
+  /// per-fold normal equations, so cross-validation needs no pass of its own for them.
+  const std::vector<std::uint8_t>* folds = nullptr;
+  int foldCount = 0;
   /// Per-sample weights (nullptr: all 1), e.g. to keep clustered samples from dominating.
   const std::vector<double>* weights = nullptr;
   int maxIterations = 60;
@@ -54,6 +58,8 @@ struct Refined {
   double robustScale = 0.0;               ///< MAD-based sigma (robust fits)
   double sigmaEstimate = 0.0;             ///< sqrt(sum w r^2 / (sum w - P))
   std::size_t downweighted = 0;
+  std::vector<Matrix9> foldInformation;  ///< data part per fold at theta (when folds given)
+  std::vector<Theta> foldGradient;
   int iterations = 0;
   std::string termination;
 };
