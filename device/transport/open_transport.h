@@ -1,6 +1,7 @@
 #pragma once
-// Turns what a user typed into a transport: `tcp://HOST:PORT`, a pseudo-terminal, or a serial
-// port (libserialport first, termios when libserialport refuses it, e.g. socat links).
+// Turns what a user typed into a transport: `tcp://HOST:PORT`, `replay:FILE[#PORT][@SPEED]`, a
+// pseudo-terminal, or a serial port (libserialport first, termios when libserialport refuses it,
+// e.g. socat links).
 #include <memory>
 #include <string>
 

@@ -17,6 +17,7 @@
 #include "device/recording/recording_reader.h"
 #include "device/simulator/simulator.h"
 #include "device/stream/stream_reader.h"
+#include "device/transport/open_transport.h"
 #include "device/transport/replay_transport.h"
 
 using namespace magcal;
@@ -189,6 +190,13 @@ TEST(DeviceStream, RecordingSurvivesAKilledRecorderAndReplays) {
   EXPECT_GT(timedSeconds, 0.8 * lastTime);
   EXPECT_LT(timedSeconds, lastTime + 1.0);
   EXPECT_EQ(timed.samples().takeAll().size(), samples.size());
+
+  // The same through openTransport's replay: spec, as the GUI and `magcal stream` open it.
+  StreamReader viaSpec(openTransport("replay:" + path + "#0@0"), codec::makeDecoder("mahrs"));
+  viaSpec.start();
+  while (viaSpec.running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(viaSpec.samples().takeAll().size(), samples.size());
+  EXPECT_THROW(openTransport("replay:" + path + "#3"), TransportError);
   ::unlink(path.c_str());
 }
 
