@@ -65,7 +65,10 @@ Scatter scatterOf(const std::vector<Eigen::Vector3d>& samples, const Normalisati
     v << p.x() * p.x(), p.y() * p.y(), p.z() * p.z(), 2 * p.y() * p.z(), 2 * p.x() * p.z(),
         2 * p.x() * p.y(), 2 * p.x(), 2 * p.y(), 2 * p.z(), 1.0;
     const double w = weights ? (*weights)[i] : 1.0;
-    s.selfadjointView<Eigen::Lower>().rankUpdate(v, w);
+    for (int a = 0; a < 10; ++a) {  // lower triangle; plain loops beat rankUpdate at 10x10
+      const double wa = w * v(a);
+      for (int b = 0; b <= a; ++b) s(a, b) += wa * v(b);
+    }
   }
   return s.selfadjointView<Eigen::Lower>();
 }
