@@ -231,3 +231,21 @@ TEST(DeviceStream, FullQueueDropsTheOldestAndCountsThem) {
   EXPECT_EQ(*got.back().counter, 14u);
   EXPECT_TRUE(queue.takeAll().empty());
 }
+
+TEST(DeviceStream, StallsShowAsCounterGapsWithoutDamage) {
+  Truth truth;
+  auto config = memoryRig(200, "stall=3,stall-seconds=0.1");
+  config.ahrsTruth = [&](const Sample& s) { truth.add(s); };
+  sim::Simulator simulator(config);
+  StreamReader stream(simulator.takeAhrsHostEnd(), codec::makeDecoder("mahrs"));
+  stream.start();
+  simulator.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  simulator.stop();
+  stream.stop();
+  auto st = stream.stats();
+  EXPECT_GT(st.counterGaps, 0u);
+  EXPECT_GE(st.lostFrames, 10 * st.counterGaps);  // each stall swallows ~20 samples
+  EXPECT_EQ(st.checksumErrors, 0u);
+  EXPECT_EQ(expectSamplesMatchTruth(stream.samples().takeAll(), truth), 0u);
+}
