@@ -88,7 +88,20 @@ EkfStep AttitudeEkf::update(double dt, const Eigen::Vector3d& gyr, const Eigen::
   }
 
   // Accelerometer: direction of specific force; it carries no information about heading.
-  const double an = acc.norm();
+  Eigen::Vector3d f = acc;
+  if (opt_.forwardSpeed != 0) {
+    // The path turns with the heading rate, not with the hand's wobble: centripetal acceleration
+    // is heading rate x horizontal velocity along the projected body x axis.
+    Eigen::Vector3d forward = q_ * Eigen::Vector3d::UnitX();
+    forward.z() = 0;
+    if (forward.norm() > 0.1) {
+      const double headingRate = (q_ * (gyr - bias_)).z();
+      const Eigen::Vector3d centripetal =
+          headingRate * opt_.forwardSpeed * Eigen::Vector3d::UnitZ().cross(forward.normalized());
+      f -= q_.conjugate() * centripetal;
+    }
+  }
+  const double an = f.norm();
   if (an > 0 && std::abs(an - opt_.gravity) <= opt_.accRejection) {
     const Eigen::Matrix3d rt = q_.toRotationMatrix().transpose();
     const Eigen::Vector3d fw(0, 0, -1);
@@ -100,7 +113,7 @@ EkfStep AttitudeEkf::update(double dt, const Eigen::Vector3d& gyr, const Eigen::
     const double s2 = std::pow(opt_.accNoise / opt_.gravity, 2) * (1.0 + rate * rate * rate * rate);
     const Eigen::Matrix3d s = h * p_ * h.transpose() + s2 * Eigen::Matrix3d::Identity();
     const Eigen::Matrix<double, 6, 3> k = p_ * h.transpose() * s.inverse();
-    applyCorrection(k * (acc / an - predicted));
+    applyCorrection(k * (f / an - predicted));
     p_ = (Eigen::Matrix<double, 6, 6>::Identity() - k * h) * p_;
     step.accUsed = true;
   }
@@ -157,7 +170,10 @@ Pass runPass(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& g
     m0.setZero();
     for (std::size_t k = 0; k < m; ++k) m0 += mag[at(k)] / double(m);
   }
-  AttitudeEkf ekf(options);
+  EkfOptions passOptions = options;
+  if (backwards)
+    passOptions.forwardSpeed = -options.forwardSpeed;  // time reversed: walks backwards
+  AttitudeEkf ekf(passOptions);
   ekf.initialize(a0, m0);
   Pass pass;
   pass.q.resize(n);

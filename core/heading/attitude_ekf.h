@@ -27,6 +27,9 @@ struct EkfOptions {
   /// rad/s: above this heading rate the accelerometer noise grows with the rate^4, because turning
   /// while moving carries centripetal acceleration that |a| alone does not reveal. 0 = off.
   double turnRate = 0.0;
+  /// m/s along body x (a walker's or vehicle's speed, 0 = unknown): the centripetal acceleration
+  /// rate x velocity is removed from the accelerometer before it corrects the tilt.
+  double forwardSpeed = 0.0;
   double magHeadingNoiseDeg = 6.0;  ///< sigma of one field heading measurement
   double gravity = 9.81;
   /// Expected |B| (unit of the field given) and dip (deg, positive down); learned from the first
@@ -42,13 +45,13 @@ struct EkfOptions {
 
   /// Defaults suit a unit rotated by hand without translation (BROAD's trials). A walker adds step
   /// and centripetal accelerations and carries soft iron whose heading error lasts seconds: trust
-  /// the gyro more, the accelerometer and the field less, and gate the accelerometer in turns.
+  /// the gyro more and the field less, and remove the centripetal acceleration of a 5 km/h walk.
   [[nodiscard]] static EkfOptions walking() {
     EkfOptions o;
     o.gyroNoise = 0.001;
-    o.accNoise = 1.5;
-    o.turnRate = 0.1;
-    o.magHeadingNoiseDeg = 20.0;
+    o.accNoise = 0.6;
+    o.magHeadingNoiseDeg = 40.0;
+    o.forwardSpeed = 5.0 / 3.6;  // the paper's walking protocol
     return o;
   }
 };

@@ -117,7 +117,12 @@ TrainReport trainLm(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t
     const double decrease = (e - eNew) / std::max(e, 1e-300);
     e = eNew;
     const double val = mse(net, xv, tv);
-    if (o.progress) o.progress({epoch, mse(net, x, t), val});
+    if (o.progress) {
+      // The objective minus the penalty is the training MSE: no extra pass over the data.
+      const double penalty =
+          o.weightDecay * (net.parameters().array() * mask.array()).square().sum();
+      o.progress({epoch, e - penalty, val});
+    }
     if (stop.observe(net, val)) {
       r.stopReason = "early stopping";
       break;

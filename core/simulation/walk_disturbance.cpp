@@ -44,7 +44,7 @@ HeadingScenario synthesize(const std::vector<double>& t,
   const std::size_t n = t.size();
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  auto noiseVec = [&](double sigma) {
+  auto noiseVec = [&](double sigma) -> Eigen::Vector3d {
     return Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)) * sigma;
   };
   const double dip = noise.dipDeg * kRadPerDeg;
