@@ -3,8 +3,10 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDate>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollArea>
@@ -12,9 +14,13 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include "core/geomag/wmm.h"
+#include "core/io/calibration_file.h"
+#include "ui/application_setup.h"
 #include "ui/device_session.h"
 #include "ui/live_dashboard.h"
 #include "ui/point_cloud_view.h"
+#include "ui/preferences_dialog.h"
 #include "ui/wizard/calibration_wizard.h"
 
 namespace magcal::ui {
@@ -60,6 +66,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   buildMenus();
   statusBar()->showMessage(tr("Ready. Choose devices on the left, or Tools > Calibration wizard."));
   restoreSettings();
+  demo_ = options.demo;
+  updateExpectedField();
   if (options.demo) {
     DeviceChoice ahrs{QStringLiteral("mahrs"), QStringLiteral("simulated"), 115200};
     DeviceChoice reference{QStringLiteral("xsens"), QStringLiteral("simulated"), 115200};
@@ -119,11 +127,70 @@ void MainWindow::openWizard() {
   wizard->show();
 }
 
-void MainWindow::openCalibrationFile() {}
+void MainWindow::openCalibrationFile() {
+  QSettings settings;
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open calibration"), settings.value(QStringLiteral("files/last")).toString(),
+      tr("Calibration files (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    const io::CalibrationFile file = io::readCalibrationFile(path.toStdString());
+    dashboard_->setCalibration(file.fit.calibration, QFileInfo(path).fileName());
+    settings.setValue(QStringLiteral("files/last"), path);
+    statusBar()->showMessage(tr("Calibration %1 applied to the live view").arg(path));
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot open the calibration"),
+                          QString::fromStdString(e.what()));
+  }
+}
 
-void MainWindow::saveCalibrationFile() {}
+void MainWindow::saveCalibrationFile() {
+  QSettings settings;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save calibration"), settings.value(QStringLiteral("files/last")).toString(),
+      tr("Calibration files (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    io::CalibrationFile file;
+    file.fit.calibration = dashboard_->calibration();
+    file.outputUnit = "uT";
+    file.provenance.createdUtc = io::utcNowIso8601();
+    file.provenance.software = "magcal-workstation 0.1.0";
+    io::writeCalibrationFile(path.toStdString(), file);
+    settings.setValue(QStringLiteral("files/last"), path);
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot save the calibration"),
+                          QString::fromStdString(e.what()));
+  }
+}
 
-void MainWindow::showPreferences() {}
+void MainWindow::showPreferences() {
+  PreferencesDialog dialog(this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  updateExpectedField();
+  installTranslations(QSettings().value(QStringLiteral("ui/language")).toString());
+  statusBar()->showMessage(
+      tr("Preferences saved; a new language applies to windows opened from now on."));
+}
+
+void MainWindow::updateExpectedField() {
+  if (demo_) {
+    // The simulated rig's Earth field (device/simulator/physics.h), as the WMM would give it.
+    dashboard_->setExpectedField({50.0, 64.0, 3.0});
+    return;
+  }
+  const Site site = loadSite();
+  try {
+    const QDate today = QDate::currentDate();
+    const double year = today.year() + (today.dayOfYear() - 1) / 365.25;
+    const auto f =
+        geomag::WorldMagneticModel::load().field(site.latDeg, site.lonDeg, site.altM, year);
+    dashboard_->setExpectedField({f.total, f.inclinationDeg, f.declinationDeg});
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(
+        tr("World magnetic model unavailable: %1").arg(QString::fromStdString(e.what())));
+  }
+}
 
 void MainWindow::showAbout() {
   QMessageBox::about(

@@ -40,6 +40,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void updateExpectedField();
+  bool demo_ = false;
   void restoreSettings();
   void saveSettings() const;
   LiveDashboard* dashboard_;

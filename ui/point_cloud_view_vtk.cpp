@@ -110,7 +110,8 @@ struct PointCloudView::Internals {
   QString unit = QStringLiteral("uT");
   bool dirty = false;
   bool cameraPlaced = false;
-  double placedExtent = 0;  // size of the scene when the camera was last fitted to it
+  bool showCalibrated = false;  // raw cloud + ellipsoid, or calibrated cloud on its sphere
+  double placedExtent = 0;      // size of the scene when the camera was last fitted to it
   QTimer timer;
 };
 
@@ -212,8 +213,8 @@ void PointCloudView::clear() {
 void PointCloudView::setCalibration(const std::optional<Calibration>& calibration) {
   d_->calibration = calibration;
   d_->calibrated.reset();
-  d_->ellipsoid->SetVisibility(calibration.has_value());
-  d_->calibrated.actor->SetVisibility(calibration.has_value());
+  d_->ellipsoid->SetVisibility(calibration.has_value() && !d_->showCalibrated);
+  d_->calibrated.actor->SetVisibility(calibration.has_value() && d_->showCalibrated);
   if (calibration) {
     for (const auto& r : d_->rawValues) d_->calibrated.add(calibration->apply(r));
     // raw = b + W^-1 R u maps the unit sphere u onto the ellipsoid the samples lie on.
@@ -285,6 +286,7 @@ void PointCloudView::setWireframe(bool wireframe) {
 }
 
 void PointCloudView::setShowCalibrated(bool show) {
+  d_->showCalibrated = show;
   d_->raw.actor->SetVisibility(!show);
   d_->ellipsoid->SetVisibility(!show && d_->calibration.has_value());
   d_->calibrated.actor->SetVisibility(show && d_->calibration.has_value());

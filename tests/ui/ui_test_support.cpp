@@ -48,7 +48,11 @@ void StallMonitor::start() {
   timer_.start();
 }
 
-void StallMonitor::stop() { timer_.stop(); }
+void StallMonitor::stop() {
+  // The gap up to now counts too: a stall just before stop() is still a stall.
+  longest_ = std::max(longest_, clock_.nsecsElapsed() - last_);
+  timer_.stop();
+}
 
 int runTests(QObject* test, int argc, char** argv) {
   // Tests never read or overwrite the user's settings.

@@ -120,6 +120,7 @@ void FitPage::start() {
 }
 
 void FitPage::finished() {
+  emit workerFinished();
   busy_->hide();
   cancel_->setEnabled(false);
   retry_->setEnabled(true);

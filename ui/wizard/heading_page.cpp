@@ -96,6 +96,9 @@ HeadingDataPage::HeadingDataPage(WizardState& state)
 
 void HeadingDataPage::initializePage() {
   if (watcher_.isRunning()) return;
+  if (!recording_ && startTime_ < 0)
+    motion_->setCurrentIndex(
+        std::max(0, motion_->findData(static_cast<int>(s_.settings.headingMotion))));
   s_.recording = {};
   s_.recording.source = "wizard recording";
   s_.headingData.reset();

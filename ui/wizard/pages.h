@@ -78,9 +78,12 @@ class FitPage : public QWizardPage {
   void cleanupPage() override;
   [[nodiscard]] bool isComplete() const override;
   [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+  void start();  ///< (re)runs the fit in the worker
+
+ signals:
+  void workerFinished();  ///< the worker is done; emitted before the result is drawn
 
  private:
-  void start();
   void finished();
   WizardState& s_;
   PointCloudView* view_;
@@ -138,9 +141,12 @@ class TrainPage : public QWizardPage {
   [[nodiscard]] bool isComplete() const override;
   [[nodiscard]] bool running() const { return watcher_.isRunning(); }
   void cancel();
+  void start();  ///< (re)trains in the worker
+
+ signals:
+  void workerFinished();  ///< the worker is done; emitted before the result is drawn
 
  private:
-  void start();
   void finished();
   WizardState& s_;
   TimeChart* loss_;

@@ -116,6 +116,7 @@ void TrainPage::start() {
 }
 
 void TrainPage::finished() {
+  emit workerFinished();
   cancel_->setEnabled(false);
   retry_->setEnabled(true);
   if (!error_->isEmpty()) {

@@ -11,6 +11,7 @@
 #include "core/evaluation/heading_comparison.h"
 #include "core/evaluation/heading_data.h"
 #include "core/neural/time_split.h"
+#include "device/simulator/motion.h"
 #include "device/writeback/write_result.h"
 #include "ui/live_dashboard.h"
 
@@ -19,11 +20,12 @@ namespace magcal::ui {
 class DeviceSession;
 
 struct WizardSettings {
-  std::size_t collectTarget = 300;  ///< accepted samples for a full sphere
-  double gapsLimitPercent = 15.0;   ///< MotionCal's "send cal" gate
-  double headingSeconds = 90.0;     ///< length of the heading recording
-  int headingBinsRequired = 12;     ///< 30 deg bins of reference heading with data
-  double splitBlockS = 5.0;         ///< time-block split for training / test
+  std::size_t collectTarget = 300;                    ///< accepted samples for a full sphere
+  double gapsLimitPercent = 15.0;                     ///< MotionCal's "send cal" gate
+  double headingSeconds = 90.0;                       ///< length of the heading recording
+  sim::Scenario headingMotion = sim::Scenario::Walk;  ///< simulated rig while recording headings
+  int headingBinsRequired = 12;  ///< 30 deg bins of reference heading with data
+  double splitBlockS = 5.0;      ///< time-block split for training / test
   int maxEpochs = 200;
   double validateRmsLimitDeg = 1.5;  ///< held-out block RMS of the chosen correction
   double validateMaxLimitDeg = 4.0;  ///< held-out block max |error|

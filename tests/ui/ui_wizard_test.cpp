@@ -1,0 +1,160 @@
+// Drives the whole calibration wizard against the in-process simulated AHRS and reference, from
+// connect to write-back, then reads the simulator's flash file and checks that it holds the
+// calibration the wizard computed. Screenshots of every page go to the test output folder; the
+// longest event-loop stall during the fit and during training must stay under 50 ms.
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "device/codecs/mahrs.h"
+#include "device/simulator/flash_store.h"
+#include "ui/device_session.h"
+#include "ui/point_cloud_view.h"
+#include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/pages.h"
+#include "ui_test_support.h"
+
+using namespace magcal::ui;
+
+class WizardTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void completeWizardWritesTheFittedCalibration() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString flash = dir.filePath(QStringLiteral("ahrs.flash"));
+    DeviceSession session;
+    session.setSimulatorFlashPath(flash);
+    // The field the simulator's physics uses, as the WMM would give it at the site.
+    ExpectedField expected{50.0, 64.0, 3.0};
+    CalibrationWizard wizard(&session, expected);
+    auto& st = wizard.state();
+    st.settings.collectTarget = 200;
+    st.settings.headingSeconds = 62;  // the simulated turntable steps 30 deg every 5 s
+    st.settings.headingMotion = magcal::sim::Scenario::Turntable;
+    st.settings.headingBinsRequired = 12;
+    st.settings.splitBlockS = 2.5;
+    st.settings.maxEpochs = 80;
+    wizard.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+    auto shot = [&](const char* name) {
+      QTest::qWait(400);  // let charts and the 3-D view draw their latest data
+      magcal::test::saveScreenshot(&wizard, QString::fromLatin1(name));
+    };
+
+    // 1. Connect: refuses without data, then the simulated devices.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Connect));
+    QVERIFY(!wizard.currentPage()->isComplete());
+    shot("wizard_1_connect_no_devices");
+    session.connectDevice(DeviceRole::Ahrs,
+                          {QStringLiteral("mahrs"), QStringLiteral("simulated"), 115200});
+    session.connectDevice(DeviceRole::Reference,
+                          {QStringLiteral("xsens"), QStringLiteral("simulated"), 115200});
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 10000);
+    shot("wizard_1_connect");
+    wizard.next();
+
+    // 2. Collect until the coverage target is reached.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Collect));
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 90000);
+    shot("wizard_2_collect");
+    wizard.next();
+    QVERIFY(st.raw.size() >= 200);
+
+    // 3. Fit in a worker. The first run also pays for the page's first show (VTK's OpenGL set-up
+    // in software rendering); the stall is measured over a second run ("Fit again"), from the
+    // click until the worker reports back, so it is the fit that must not block the GUI thread.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Fit));
+    QTRY_VERIFY_WITH_TIMEOUT(st.fit.has_value(), 60000);
+    auto* fitPage = qobject_cast<FitPage*>(wizard.currentPage());
+    QTest::qWait(500);
+    magcal::test::StallMonitor fitStall;
+    QElapsedTimer fitClock;
+    connect(fitPage, &FitPage::workerFinished, this, [&] { fitStall.stop(); });
+    fitStall.start();
+    fitClock.start();
+    fitPage->start();
+    QTRY_VERIFY_WITH_TIMEOUT(st.fit.has_value(), 60000);
+    qInfo(
+        "fit of %zu samples took %lld ms in the worker; longest event-loop stall meanwhile: %.1f "
+        "ms",
+        st.raw.size(), fitClock.elapsed(), fitStall.longestStallMs());
+    QVERIFY2(st.fit->verdict.pass, st.fit->report().c_str());
+    QVERIFY(wizard.currentPage()->isComplete());
+    shot("wizard_3_fit");
+    wizard.next();
+
+    // 4. Heading data: the rig walks with turns; the streams are aligned.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::HeadingData));
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+    QVERIFY(st.headingData.has_value());
+    qInfo("heading data: %zu AHRS samples, offset %.1f ms", st.headingData->t.size(),
+          st.headingData->alignment.offsetS * 1e3);
+    shot("wizard_4_heading_data");
+    wizard.next();
+
+    // 5. Train in a worker with a live loss curve; the stall is measured over "Train again".
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Train));
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 150000);
+    auto* trainPage = qobject_cast<TrainPage*>(wizard.currentPage());
+    QTest::qWait(500);
+    magcal::test::StallMonitor trainStall;
+    QElapsedTimer trainClock;
+    connect(trainPage, &TrainPage::workerFinished, this, [&] { trainStall.stop(); });
+    trainStall.start();
+    trainClock.start();
+    trainPage->start();
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 150000);
+    qInfo("training took %lld ms (%d epochs); longest event-loop stall meanwhile: %.1f ms",
+          trainClock.elapsed(), st.models->report.epochs, trainStall.longestStallMs());
+    shot("wizard_5_train");
+    wizard.next();
+
+    // 6. Validate on held-out blocks.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Validate));
+    QTest::qWait(200);
+    qInfo("%s", magcal::evaluation::formatComparison(*st.comparison).c_str());
+    QVERIFY2(st.validationPassed, "held-out heading error outside the limits");
+    shot("wizard_6_validate");
+    wizard.next();
+
+    // 7. Write, read back, compare.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Write));
+    auto* write = qobject_cast<WritePage*>(wizard.currentPage());
+    QVERIFY(write);
+    write->write();
+    QTRY_VERIFY_WITH_TIMEOUT(st.writeResult.has_value(), 20000);
+    QVERIFY2(st.writeResult->ok(), st.writeResult->reason.c_str());
+    shot("wizard_7_write");
+    wizard.next();
+
+    // 8. Finish: calibration file, session, report.
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::Finish));
+    auto* finish = qobject_cast<FinishPage*>(wizard.currentPage());
+    const QStringList files = finish->saveAll(magcal::test::outputDir());
+    QCOMPARE(files.size(), 5);
+    for (const QString& f : files) QVERIFY2(QFileInfo(f).size() > 500, qPrintable(f));
+    shot("wizard_8_finish");
+
+    // The flash file (what survives a power cycle) holds exactly the fitted calibration.
+    const magcal::sim::FlashStore store(flash.toStdString());
+    const auto& active = store.state().active;
+    QVERIFY(active.generation > 0);
+    const auto image = magcal::codec::mahrs::decodeImage(active.image.data(), active.image.size());
+    const auto& cal = st.fit->calibration;
+    QVERIFY2((image.hardIron - cal.hardIron).norm() < 1e-4, "hard iron in flash differs");
+    QVERIFY2((image.softIron - cal.softIron).norm() < 1e-6, "soft iron in flash differs");
+    QVERIFY(std::abs(image.fieldStrengthUt - cal.fieldStrength) < 1e-4);
+    QVERIFY(!image.neuralModel.empty() || st.chosenMethod != QLatin1String("network"));
+    QVERIFY(st.readBack.has_value());
+    QVERIFY((st.readBack->hardIron - cal.hardIron).norm() < 1e-4);
+
+    QVERIFY2(fitStall.longestStallMs() < 50.0,
+             qPrintable(QString::number(fitStall.longestStallMs())));
+    QVERIFY2(trainStall.longestStallMs() < 50.0,
+             qPrintable(QString::number(trainStall.longestStallMs())));
+  }
+};
+
+MAGCAL_GUI_TEST_MAIN(WizardTest)
+#include "ui_wizard_test.moc"
