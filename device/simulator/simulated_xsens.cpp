@@ -1,5 +1,6 @@
 #include "device/simulator/simulated_xsens.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace magcal::sim {
@@ -27,6 +28,17 @@ std::vector<std::uint8_t> SimulatedXsens::tick(double t) {
   ReferenceReading r = physics_.reference(motion_.at(t));
   xsens::DataPacket p;
   xsens::Precision precision = xsens::Precision::Float32;
+  // Orientation in the frame the host asked for (coordinate bits of the orientation items).
+  for (const auto& item : output_)
+    if ((item.xdi & 0xF800) == 0x2000 && item.frequency != 0)
+      p.orientationFrame = static_cast<xsens::CoordSystem>(item.xdi & xsens::xdi::CoordMask);
+  const Eigen::Quaterniond q =
+      (xsens::frameToEnu(p.orientationFrame).conjugate() * r.fluToEnu).normalized();
+  const Eigen::Matrix3d m = q.toRotationMatrix();
+  const Eigen::Vector3d euler =
+      Eigen::Vector3d(std::atan2(m(2, 1), m(2, 2)), -std::asin(std::clamp(m(2, 0), -1.0, 1.0)),
+                      std::atan2(m(1, 0), m(0, 0))) *
+      (180.0 / M_PI);
   for (const auto& item : output_) {
     if (item.frequency == 0) continue;
     switch (item.xdi & xsens::xdi::TypeMask) {

@@ -163,3 +163,17 @@ TEST(CliStreamE2e, NmeaHeadingSentencesFromAPty) {
   EXPECT_DOUBLE_EQ(csv.rows[1][heading], 218.634);
   EXPECT_DOUBLE_EQ(csv.rows[2][heading], 123.4);
 }
+
+TEST(CliStreamE2e, ConfiguresTheXsensBeforeStreaming) {
+  e2e::Sim sim({"--ahrs", "none", "--reference", "xsens", "--rate", "100"});
+  ASSERT_TRUE(sim.info.is_object());
+  std::string log;
+  const std::string dir = e2e::tempDir();
+  int rc = e2e::run(e2e::bin("magcal") + " stream --protocol xsens --configure --rate 100 --port " +
+                        sim.info["reference"].get<std::string>() + " --duration 1 --output " + dir +
+                        "/x.csv",
+                    &log);
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("configured Xsens device 3700123"), std::string::npos) << log;
+  EXPECT_GE(e2e::readCsv(dir + "/x.csv").rows.size(), 50u) << log;
+}

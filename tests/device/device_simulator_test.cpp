@@ -10,6 +10,8 @@
 #include "device/simulator/faults.h"
 #include "device/simulator/simulated_ahrs.h"
 #include "device/simulator/simulated_xsens.h"
+#include "device/simulator/simulator.h"
+#include "device/stream/xsens_setup.h"
 
 using namespace magcal;
 namespace xsens = magcal::codec::xsens;
@@ -167,4 +169,37 @@ TEST(DeviceSimulator, FaultListParsesAndRejectsWithNames) {
   std::vector<std::uint8_t> bytes = {1, 2, 3};
   none.apply(bytes, 0.01);
   EXPECT_EQ(bytes, (std::vector<std::uint8_t>{1, 2, 3}));
+}
+
+TEST(DeviceSimulator, HostConfiguresTheSimulatedXsensOverALink) {
+  auto config = sim::defaultRig("none", true, sim::Scenario::Tumble, 100.0, 2);
+  config.link = sim::Link::Memory;
+  sim::Simulator simulator(config);
+  device::StreamReader stream(simulator.takeReferenceHostEnd(), codec::makeDecoder("xsens"));
+  stream.start();
+  simulator.start();
+  std::vector<xsens::OutputConfig> outputs = {{xsens::xdi::PacketCounter, 0xFFFF},
+                                              {xsens::xdi::EulerAngles | 0x0004, 100},  // NED
+                                              {xsens::xdi::MagneticField, 100}};
+  auto result = device::configureXsens(stream, outputs);
+  ASSERT_TRUE(result.ok) << (result.problems.empty() ? "" : result.problems.front());
+  EXPECT_EQ(result.deviceId, 0x03700123u);
+  EXPECT_EQ(result.applied.size(), 3u);
+  (void)stream.samples().waitAndTake(500);
+  auto after = stream.samples().waitAndTake(500);
+  ASSERT_FALSE(after.empty());
+  ASSERT_TRUE(after.back().eulerDeg.has_value());
+  EXPECT_FALSE(after.back().acc.has_value());
+  // NED Euler: the yaw is the heading (clockwise from north), unlike ENU's counter-clockwise yaw.
+  std::vector<xsens::OutputConfig> both = {{xsens::xdi::Quaternion, 100},
+                                           {xsens::xdi::EulerAngles | 0x0004, 100}};
+  ASSERT_TRUE(device::configureXsens(stream, both).ok);
+  (void)stream.samples().waitAndTake(300);
+  auto ned = stream.samples().waitAndTake(500);
+  ASSERT_FALSE(ned.empty());
+  ASSERT_TRUE(ned.back().headingDeg && ned.back().eulerDeg);
+  EXPECT_NEAR(std::remainder((*ned.back().eulerDeg)[2] - *ned.back().headingDeg, 360.0), 0.0, 0.01);
+  EXPECT_TRUE(device::configureXsens(stream, device::referenceOutputs(100)).ok);
+  stream.stop();
+  simulator.stop();
 }

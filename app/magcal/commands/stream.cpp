@@ -6,13 +6,15 @@
 #include "app/magcal/command_registry.h"
 #include "app/magcal/commands/device_cli_support.h"
 #include "device/stream/sample_csv.h"
+#include "device/stream/xsens_setup.h"
 
 namespace magcal::cli {
 namespace {
 
 int runStream(const std::vector<std::string>& argv) {
-  const Arguments args(argv, {"--protocol", "--port", "--baud", "--duration", "--output", "-o"},
-                       {});
+  const Arguments args(argv,
+                       {"--protocol", "--port", "--baud", "--duration", "--output", "-o", "--rate"},
+                       {"--configure"});
   args.requirePositional(0, "no positional arguments");
   const std::string protocol = args.required("--protocol");
   const std::string port = args.required("--port");
@@ -44,6 +46,20 @@ int runStream(const std::vector<std::string>& argv) {
     }
   };
   stream->start();
+  if (args.flag("--configure")) {
+    if (protocol != "xsens") throw UsageError("--configure is only for --protocol xsens");
+    const long rate = args.integer("--rate", 100);
+    if (rate <= 0 || rate > 2000) throw UsageError("--rate must be in 1..2000 Hz");
+    auto setup =
+        device::configureXsens(*stream, device::referenceOutputs(static_cast<std::uint16_t>(rate)));
+    for (const auto& p : setup.problems) std::cerr << "magcal stream: " << p << "\n";
+    if (!setup.ok) {
+      stream->stop();
+      return kFailure;
+    }
+    std::cerr << "configured Xsens device " << std::hex << setup.deviceId << std::dec << ": "
+              << setup.applied.size() << " outputs acknowledged as requested\n";
+  }
   const auto t0 = std::chrono::steady_clock::now();
   while (!stopRequested()) {
     emit(stream->samples().waitAndTake(100));
@@ -66,14 +82,16 @@ int runStream(const std::vector<std::string>& argv) {
 MAGCAL_REGISTER_COMMAND(Command{
     "stream", "decode a live serial/pty/TCP stream into CSV, with statistics",
     "usage: magcal stream --protocol xsens|motioncal|nmea|mahrs --port PORT [--baud N]\n"
-    "                     [--duration S] [--output FILE.csv]\n\n"
+    "                     [--duration S] [--output FILE.csv] [--configure [--rate HZ]]\n\n"
     "PORT is a device path (/dev/ttyUSB0, /dev/pts/5) or tcp://HOST:PORT. Without --duration,\n"
     "streams until Ctrl-C. Without --output, CSV goes to stdout. Columns (present only when the\n"
     "protocol carries them): t (host monotonic s), t_device (s), counter, mag_x..z (uT, Xsens "
     "a.u.),\n"
     "acc_x..z (m/s^2), gyr_x..z (rad/s), roll_deg,pitch_deg,yaw_deg, qw,qx,qy,qz (body to ENU),\n"
     "heading_deg, status. Statistics go to stderr. Exit 1 if the device vanished (the CSV keeps\n"
-    "what arrived before).",
+    "what arrived before). --configure (Xsens): GoToConfig, ReqDID, SetOutputConfiguration\n"
+    "(counter, time, quaternion, acc, gyro, field, status at --rate, ack compared),\n"
+    "GoToMeasurement before streaming.",
     runStream});
 
 }  // namespace magcal::cli
