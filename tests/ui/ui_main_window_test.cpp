@@ -1,5 +1,6 @@
 // The main window under Xvfb: it opens, draws a point cloud and the fitted ellipsoid in uT, the
 // live charts and statistics take paired samples, and the 3-D view stays fast with 100k points.
+#include <QMenuBar>
 #include <QTabWidget>
 #include <QtTest>
 #include <cmath>
@@ -94,6 +95,22 @@ class MainWindowTest : public QObject {
     QVERIFY(window.session()->isStreaming(DeviceRole::Reference));
     QTest::qWait(500);
     magcal::test::saveScreenshot(&window, QStringLiteral("demo_main_window"));
+  }
+
+  void simplifiedChineseTranslationLoads() {
+    // The .qm is compiled from resources/ui/translations at build time, next to the programs.
+    QCOMPARE(installTranslations(QStringLiteral("zh_CN")), QStringLiteral("zh_CN"));
+    {
+      MainWindow window;
+      window.resize(1500, 900);
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QCOMPARE(window.menuBar()->actions().first()->text(), QString::fromUtf8("文件(&F)"));
+      QCOMPARE(window.panel(DeviceRole::Ahrs)->title(), QString::fromUtf8("待校准的 AHRS"));
+      QTest::qWait(300);
+      magcal::test::saveScreenshot(&window, QStringLiteral("main_window_zh_CN"));
+    }
+    QCOMPARE(installTranslations(QStringLiteral("en")), QStringLiteral("en"));
   }
 
   void pairsReferenceHeadingAndComputesError() {

@@ -30,10 +30,10 @@ class WizardTest : public QObject {
     CalibrationWizard wizard(&session, expected);
     auto& st = wizard.state();
     st.settings.collectTarget = 200;
-    st.settings.headingSeconds = 62;  // the simulated turntable steps 30 deg every 5 s
-    st.settings.headingMotion = magcal::sim::Scenario::Turntable;
-    st.settings.headingBinsRequired = 12;
-    st.settings.splitBlockS = 2.5;
+    st.settings.headingSeconds = 40;  // walking with 90 deg turns, as in the paper
+    st.settings.headingMotion = magcal::sim::Scenario::Walk;
+    st.settings.headingBinsRequired = 10;
+    st.settings.splitBlockS = 4;
     st.settings.maxEpochs = 80;
     wizard.show();
     QVERIFY(QTest::qWaitForWindowExposed(&wizard));

@@ -12,6 +12,7 @@
 #include "ui/point_cloud_view.h"
 #include "ui/time_chart.h"
 #include "ui/wizard/pages.h"
+#include "ui/worker_priority.h"
 
 namespace magcal::ui {
 
@@ -111,6 +112,7 @@ void FitPage::start() {
   options.cancelled = [flag] { return flag->load(); };
   // The worker gets copies only: the page may be left (and cancel) while it runs.
   watcher_.setFuture(QtConcurrent::run([raw = s_.raw, options, out = pending_, err = error_] {
+    lowerCurrentThreadPriority();
     try {
       *out = fitCalibration(raw, options);
     } catch (const std::exception& e) {

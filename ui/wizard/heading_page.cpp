@@ -15,6 +15,7 @@
 #include "ui/sample_math.h"
 #include "ui/time_chart.h"
 #include "ui/wizard/pages.h"
+#include "ui/worker_priority.h"
 
 namespace magcal::ui {
 
@@ -183,6 +184,7 @@ void HeadingDataPage::stopRecording() {
   options.declinationDeg = s_.expected.declinationDeg;
   const Calibration cal = s_.fit ? s_.fit->calibration : Calibration{};
   watcher_.setFuture(QtConcurrent::run([rec, cal, options, out = pending_, err = error_] {
+    lowerCurrentThreadPriority();
     try {
       *out = evaluation::prepareHeadingData(rec, cal, options);
     } catch (const std::exception& e) {

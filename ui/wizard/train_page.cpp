@@ -11,6 +11,7 @@
 
 #include "ui/time_chart.h"
 #include "ui/wizard/pages.h"
+#include "ui/worker_priority.h"
 
 namespace magcal::ui {
 
@@ -102,6 +103,7 @@ void TrainPage::start() {
   watcher_.setFuture(QtConcurrent::run([data = *s_.headingData, splitResult = s_.split, options,
                                         flag = cancelFlag_, out = pending_,
                                         cmp = pendingComparison_, err = error_] {
+    lowerCurrentThreadPriority();
     try {
       *out = evaluation::trainHeadingModels(data, splitResult, options);
       if (out->report.cancelled || flag->load()) {
