@@ -6,7 +6,7 @@
 namespace magcal::cli {
 
 std::set<std::string> headingValueOptions(std::set<std::string> extra) {
-  extra.insert({"--calibration", "--reference-column", "--frame", "--reference-frame"});
+  extra.insert({"--calibration", "--reference-column", "--frame", "--reference-frame", "--motion"});
   return extra;
 }
 
@@ -28,12 +28,19 @@ HeadingInput loadHeadingInput(const Arguments& args) {
   } catch (const std::invalid_argument&) {
     throw UsageError("option --reference-frame: expected enu, ned or nwu");
   }
+  evaluation::HeadingDataOptions options;
+  // The filter's motion model: a walker (the paper's protocol, 5 km/h) or a unit turned in place.
+  const std::string motion = args.value("--motion", "walk");
+  if (motion == "handheld")
+    options.ekf = heading::EkfOptions{};
+  else if (motion != "walk")
+    throw UsageError("option --motion: expected walk or handheld");
+  options.ekf.smooth = true;
   // Calibration first: a bad calibration file is reported before a long read of the input.
   const io::CalibrationFile cal = io::readCalibrationFile(in.calibrationPath);
   in.calibrationHeadingModel = cal.headingModel;
   const evaluation::HeadingRecording rec = evaluation::readHeadingCsv(in.inputPath, csv);
   in.referenceName = rec.referenceName;
-  evaluation::HeadingDataOptions options;
   // True heading when the calibration knows the declination (from the WMM at fit time).
   options.declinationDeg = cal.expectedDeclinationDeg.value_or(0.0);
   in.data = evaluation::prepareHeadingData(rec, cal.fit.calibration, options);

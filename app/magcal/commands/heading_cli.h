@@ -11,8 +11,8 @@
 
 namespace magcal::cli {
 
-/// The shared value options (--calibration, --reference-column, --frame, --reference-frame)
-/// plus `extra`.
+/// The shared value options (--calibration, --reference-column, --frame, --reference-frame,
+/// --motion) plus `extra`.
 std::set<std::string> headingValueOptions(std::set<std::string> extra);
 
 struct HeadingInput {
