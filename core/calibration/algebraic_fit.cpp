@@ -132,4 +132,44 @@ std::optional<EllipsoidEstimate> ellipsoidFromScatter(const Scatter& s, const No
   return fromQuadric(v, n);
 }
 
+std::optional<EllipsoidEstimate> motionCal10Eig(const std::vector<Eigen::Vector3d>& samples,
+                                                double typicalField,
+                                                const std::vector<double>* weights) {
+  if (samples.size() < 10 || !(typicalField > 0)) return std::nullopt;
+  const Eigen::Vector3d offset = samples.front();
+  const double scaling = 1.0 / typicalField;
+  Scatter s = Scatter::Zero();
+  Eigen::Matrix<double, 10, 1> v;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector3d p = (samples[i] - offset) * scaling;
+    v << p.x() * p.x(), 2 * p.x() * p.y(), 2 * p.x() * p.z(), p.y() * p.y(), 2 * p.y() * p.z(),
+        p.z() * p.z(), p.x(), p.y(), p.z(), 1.0;
+    s.selfadjointView<Eigen::Lower>().rankUpdate(v, weights ? (*weights)[i] : 1.0);
+  }
+  s = s.selfadjointView<Eigen::Lower>();
+  Eigen::SelfAdjointEigenSolver<Scatter> eig(s);
+  Eigen::Matrix<double, 10, 1> q = eig.eigenvectors().col(0);  // smallest eigenvalue first
+  Eigen::Matrix3d a;
+  a << q(0), q(1), q(2), q(1), q(3), q(4), q(2), q(4), q(5);
+  double det = a.determinant();
+  if (det < 0) {
+    a = -a;
+    q.tail<4>() = -q.tail<4>();
+    det = -det;
+  }
+  if (!(det > 0)) return std::nullopt;
+  const Eigen::Vector3d centre = -0.5 * a.inverse() * q.segment<3>(6);
+  const double b2 = centre.dot(a * centre) - q(9);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> shapeEig(a);
+  if (!(shapeEig.eigenvalues().minCoeff() > 0) || !(b2 > 0)) return std::nullopt;
+  const Eigen::Matrix3d an = a / std::cbrt(det);
+  EllipsoidEstimate e;
+  e.hardIron = centre * typicalField + offset;
+  e.fieldStrength = std::sqrt(b2) * typicalField * std::pow(det, -1.0 / 6.0);
+  e.softIron = symmetricSqrt(an);
+  if (!e.hardIron.allFinite() || !e.softIron.allFinite() || !std::isfinite(e.fieldStrength))
+    return std::nullopt;
+  return e;
+}
+
 }  // namespace magcal

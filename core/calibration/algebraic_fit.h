@@ -35,4 +35,14 @@ std::optional<EllipsoidEstimate> diagonalFromScatter(const Scatter& s, const Nor
 /// Li & Griffiths (2004) ellipsoid-specific fit, constraint 4J - I^2 = 1 (k = 4).
 std::optional<EllipsoidEstimate> ellipsoidFromScatter(const Scatter& s, const Normalisation& n);
 
+/// MotionCal's 10-element eigen fit (fUpdateCalibration10EIG), kept as a reference to compare
+/// against: samples offset by the first one and divided by `typicalField` (MotionCal: 50 uT),
+/// quadric vector [x^2, 2xy, 2xz, y^2, 2yz, z^2, x, y, z, 1] as the unit-norm eigenvector of the
+/// smallest eigenvalue of the scatter matrix (no ellipsoid constraint), W = sqrt(A) at det 1.
+/// In double rather than MotionCal's float; optional per-sample weights (MotionCal: none).
+/// nullopt when the quadric is not an ellipsoid.
+std::optional<EllipsoidEstimate> motionCal10Eig(const std::vector<Eigen::Vector3d>& samples,
+                                                double typicalField = 50.0,
+                                                const std::vector<double>* weights = nullptr);
+
 }  // namespace magcal

@@ -135,11 +135,17 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   const Observability obs = assessObservability(samples, sphere->hardIron);
   if (obs.narrow()) {
     // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
-    // the radius near the algebraic (ellipsoid-specific) solution; the data still move the
+    // the radius near an algebraic solution; the data still move the
     // directions they determine.
     base.reportedPriors = base.priors;
-    const double shapeSigma = 0.01, rSigma = 0.02;
-    const fit::Theta anchor = fit::thetaFrom(*full, fit::Shape::Full);
+    // Anchor at MotionCal's 10-element eigen solution (unweighted, as MotionCal): on a 30 deg
+    // cap it is less biased than Li-Griffiths (0.284 vs 0.300 deg, 20 seeds). Held at sigma
+    // 0.006 the refinement improves on it (0.280); tighter gains little more but makes the
+    // hard-iron sigma less honest (z RMS 2.9 here, 3.2 at 0.003), looser drifts to 0.30.
+    const double shapeSigma = 0.006, rSigma = 0.02;
+    EllipsoidEstimate anchorFit = *full;
+    if (auto e = motionCal10Eig(samples, sphere->fieldStrength)) anchorFit = *e;
+    const fit::Theta anchor = fit::thetaFrom(anchorFit, fit::Shape::Full);
     base.priors.mean.segment<6>(3) = anchor.segment<6>(3);
     base.priors.sigma(3) = rSigma * anchor(3);
     base.priors.sigma.tail<5>().setConstant(shapeSigma);

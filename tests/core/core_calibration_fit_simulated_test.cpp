@@ -93,7 +93,7 @@ TEST(FitSimulated, LimitedTiltStaysNearTheNoiseBound) {
   EXPECT_LT(prior.headingRms, 1.2 * kTilt30Bound650);
   EXPECT_LT(plain.headingRms, 0.5 * hardIronOnly.headingRms);  // the soft iron is needed
   // Known weakness: on a cap the shape is held at the (biased) algebraic solution and the
-  // covariance does not carry that bias, so hard-iron errors are about 2.4 times the reported
+  // covariance does not carry that bias, so hard-iron errors are about 2.9 times the reported
   // sigma. Guard that it does not get worse.
   EXPECT_LT(plain.zRms, 3.0);
 }
