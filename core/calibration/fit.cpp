@@ -139,10 +139,11 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     // directions they determine.
     base.reportedPriors = base.priors;
     // Anchor at MotionCal's 10-element eigen solution (unweighted, as MotionCal): on a 30 deg
-    // cap it is less biased than Li-Griffiths (0.284 vs 0.300 deg, 20 seeds). Held at sigma
-    // 0.006 the refinement improves on it (0.280); tighter gains little more but makes the
-    // hard-iron sigma less honest (z RMS 2.9 here, 3.2 at 0.003), looser drifts to 0.30.
-    const double shapeSigma = 0.006, rSigma = 0.02;
+    // cap it is less biased than Li-Griffiths (0.284 vs 0.300 deg, 20 seeds). Its shape sigma
+    // follows the relative noise (0.5 sigma / R, 0.005 at 0.5 uT on 50 uT): the refinement then
+    // improves on it (0.280); tighter gains little but makes the hard-iron sigma less honest
+    // (z RMS 2.9 here, 3.2 at 0.003), looser drifts back to 0.30.
+    const double shapeSigma = 0.5 * sigma / radius0, rSigma = 0.02;
     EllipsoidEstimate anchorFit = *full;
     if (auto e = motionCal10Eig(samples, sphere->fieldStrength)) anchorFit = *e;
     const fit::Theta anchor = fit::thetaFrom(anchorFit, fit::Shape::Full);

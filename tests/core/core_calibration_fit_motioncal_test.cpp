@@ -88,6 +88,17 @@ TEST(FitMotionCal, DISABLED_TenElementEigenFigureAgainstScenario) {
       std::printf("tilt30 N=%zu %s model: ours %.4f deg, 10-eig %.4f deg\n", n,
                   randomise ? "random" : "default", p.ours, p.eig10);
     }
+  // 0.5 uT read as the RMS length of the noise vector, i.e. 0.5 / sqrt(3) per axis.
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  so.noise = 0.5 / std::sqrt(3.0);
+  const Pair p = compare(so, 20);
+  std::printf("tilt30 N=650 sigma 0.289 per axis: ours %.4f deg, 10-eig %.4f deg\n", p.ours,
+              p.eig10);
+  FitOptions full;
+  full.model = FitModel::Full;
+  std::printf("  same, ours forced full: %.4f deg\n", compare(so, 20, full).ours);
 }
 
 }  // namespace
