@@ -158,7 +158,7 @@ class TrainPage : public QWizardPage {
   std::shared_ptr<std::atomic<bool>> cancelFlag_;
   QFutureWatcher<void> watcher_;
   std::shared_ptr<evaluation::HeadingModels> pending_;
-  std::shared_ptr<evaluation::HeadingComparison> pendingComparison_;
+  std::shared_ptr<evaluation::HeadingComparison> pendingComparison_, pendingSelection_;
   std::shared_ptr<QString> error_;
   int trainSeries_ = 0, validationSeries_ = 0;
 };

@@ -81,6 +81,7 @@ void TrainPage::start() {
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   pending_ = std::make_shared<evaluation::HeadingModels>();
   pendingComparison_ = std::make_shared<evaluation::HeadingComparison>();
+  pendingSelection_ = std::make_shared<evaluation::HeadingComparison>();
   error_ = std::make_shared<QString>();
   evaluation::ComparisonOptions options;
   options.split = split;
@@ -100,21 +101,22 @@ void TrainPage::start() {
         },
         Qt::QueuedConnection);
   };
-  watcher_.setFuture(QtConcurrent::run([data = *s_.headingData, splitResult = s_.split, options,
-                                        flag = cancelFlag_, out = pending_,
-                                        cmp = pendingComparison_, err = error_] {
-    lowerCurrentThreadPriority();
-    try {
-      *out = evaluation::trainHeadingModels(data, splitResult, options);
-      if (out->report.cancelled || flag->load()) {
-        *err = QStringLiteral("cancelled");
-        return;
-      }
-      *cmp = evaluation::compareHeadingMethods(data, *out, splitResult.test, 1.0);
-    } catch (const std::exception& e) {
-      *err = QString::fromStdString(e.what());
-    }
-  }));
+  watcher_.setFuture(QtConcurrent::run(
+      [data = *s_.headingData, splitResult = s_.split, options, flag = cancelFlag_, out = pending_,
+       cmp = pendingComparison_, sel = pendingSelection_, err = error_] {
+        lowerCurrentThreadPriority();
+        try {
+          *out = evaluation::trainHeadingModels(data, splitResult, options);
+          if (out->report.cancelled || flag->load()) {
+            *err = QStringLiteral("cancelled");
+            return;
+          }
+          *sel = evaluation::compareHeadingMethods(data, *out, splitResult.validation, 1.0);
+          *cmp = evaluation::compareHeadingMethods(data, *out, splitResult.test, 1.0);
+        } catch (const std::exception& e) {
+          *err = QString::fromStdString(e.what());
+        }
+      }));
 }
 
 void TrainPage::finished() {
@@ -130,6 +132,7 @@ void TrainPage::finished() {
   }
   s_.models = *pending_;
   s_.comparison = *pendingComparison_;
+  s_.selection = *pendingSelection_;
   const auto& methods = s_.comparison->methods;
   table_->setRowCount(static_cast<int>(methods.size()));
   for (int i = 0; i < table_->rowCount(); ++i) {

@@ -73,12 +73,13 @@ ValidatePage::ValidatePage(WizardState& state)
 
 void ValidatePage::initializePage() {
   if (!s_.comparison || !s_.models || !s_.headingData) return;
-  // The network is the method of the paper; a simpler baseline wins only when it is clearly better.
+  // The method is chosen on the validation blocks (never on the test blocks it is judged on):
+  // the network unless a simpler one, or no correction at all, does better there.
   const auto& c = *s_.comparison;
   std::string chosen = "network";
-  for (const auto& m : c.methods)
-    if (m.name != "none" && m.metrics.blocks.rmsDeg < 0.8 * c.of(chosen).blocks.rmsDeg)
-      chosen = m.name;
+  if (s_.selection)
+    for (const auto& m : s_.selection->methods)
+      if (m.metrics.blocks.rmsDeg < s_.selection->of(chosen).blocks.rmsDeg) chosen = m.name;
   s_.chosenMethod = QString::fromStdString(chosen);
   table_->setPlainText(QString::fromStdString(evaluation::formatComparison(c)));
   const auto& data = *s_.headingData;

@@ -47,6 +47,8 @@ struct WizardState {
   // Train
   std::optional<evaluation::HeadingModels> models;
   neural::TimeSplit split;
+  std::optional<evaluation::HeadingComparison>
+      selection;  ///< on the validation blocks: picks the method
   std::optional<evaluation::HeadingComparison> comparison;  ///< on the held-out test blocks
   // Validate
   QString chosenMethod = QStringLiteral("network");
