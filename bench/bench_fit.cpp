@@ -61,4 +61,29 @@ void BM_AlgebraicStage(benchmark::State& state) {
 }
 BENCHMARK(BM_AlgebraicStage)->Arg(650)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
+// Our re-implementation of MotionCal's 10-element eigen solver (also the narrow-tilt anchor).
+void BM_MotionCal10Eig(benchmark::State& state) {
+  const auto& samples = tumble(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    auto e = magcal::motionCal10Eig(samples);
+    benchmark::DoNotOptimize(e);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_MotionCal10Eig)->Arg(650)->Unit(benchmark::kMicrosecond);
+
+// The auto fit on a 30 deg cap (narrow tilt: anchored full model).
+void BM_AutoFitTilt30(benchmark::State& state) {
+  magcal::sim::ScenarioOptions o;
+  o.scenario = magcal::sim::Scenario::Tilt30;
+  o.samples = static_cast<std::size_t>(state.range(0));
+  const auto samples = magcal::sim::simulate(o).mag;
+  for (auto _ : state) {
+    auto r = magcal::fitCalibration(samples);
+    benchmark::DoNotOptimize(r.calibration.hardIron);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_AutoFitTilt30)->Arg(10000)->Unit(benchmark::kMillisecond);
+
 }  // namespace

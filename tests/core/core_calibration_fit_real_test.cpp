@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cstdio>
 
+#include "core/calibration/algebraic_fit.h"
 #include "core/calibration/fit.h"
 #include "tests/core/core_calibration_heading_reference.h"
 
@@ -72,6 +73,41 @@ TEST(FitReal, BroadTrial32HardIronSegmentRecoversTheMagnet) {
   EXPECT_LT(fitted, 1.15 * reference);  // MotionCal 1.08x, plain sphere 1.15x in the notes
   EXPECT_LT(fitted, fullFit);           // model selection refuses the unsupported full fit
   EXPECT_NE(r.model, FitModel::Full);
+}
+
+// Diagnostic, not part of ctest (--gtest_also_run_disabled_tests): where the BROAD 32 gap to
+// 1.05x comes from (segment edges, robust option, the 10-element eigen fit, W = I centre).
+TEST(FitReal, DISABLED_BroadTrial32Variants) {
+  const auto rec =
+      testing::readBroad(kData + "/broad/32_disturbed_attached_magnet_1cm_28p57Hz.csv");
+  const auto control = [&](std::size_t i) { return rec.time[i] >= 101 && rec.time[i] <= 125; };
+  const double reference = headingErrorAgainstReferenceDeg(rec, Calibration{}, control);
+  const auto segment = [&](std::size_t i) { return rec.time[i] >= 40 && rec.time[i] <= 89; };
+  for (const double trim : {0.0, 2.0, 5.0}) {
+    std::vector<Eigen::Vector3d> samples;
+    for (std::size_t i = 0; i < rec.mag.size(); ++i)
+      if (rec.time[i] >= 40 + trim && rec.time[i] <= 89 - trim) samples.push_back(rec.mag[i]);
+    for (const auto model : {FitModel::Sphere, FitModel::Diagonal, FitModel::Full})
+      for (const bool robust : {false, true}) {
+        FitOptions o;
+        o.model = model;
+        o.robust = robust;
+        const FitResult r = fitCalibration(samples, o);
+        const double h = headingErrorAgainstReferenceDeg(rec, r.calibration, segment);
+        std::printf("trim %.0f s %s%s: %.3f (%.3fx) centre (%.2f, %.2f, %.2f) R %.2f\n", trim,
+                    toString(model).c_str(), robust ? " robust" : "", h, h / reference,
+                    r.calibration.hardIron.x(), r.calibration.hardIron.y(),
+                    r.calibration.hardIron.z(), r.calibration.fieldStrength);
+      }
+    if (const auto e = motionCal10Eig(samples)) {
+      Calibration c;
+      c.hardIron = e->hardIron;
+      c.softIron = e->softIron;
+      c.fieldStrength = e->fieldStrength;
+      const double h = headingErrorAgainstReferenceDeg(rec, c, segment);
+      std::printf("trim %.0f s MotionCal 10-eig: %.3f (%.3fx)\n", trim, h, h / reference);
+    }
+  }
 }
 
 TEST(FitReal, CkExplorerEllipsoidAxisRatio) {
