@@ -187,9 +187,9 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
           currentFolds.swap(trialFolds);
           accepted = true;
           lambda = std::max(lambda * 0.2, 1e-12);
-          if (gain <= 1e-10 * current.cost + 1e-300 ||
+          if (gain <= 1e-8 * current.cost + 1e-300 ||
               step.norm() <= 1e-12 * (1.0 + theta.head<P>().norm())) {
-            termination = "converged (relative cost change below 1e-10)";
+            termination = "converged (relative cost change below 1e-8)";
             break;
           }
         }
