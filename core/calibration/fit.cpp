@@ -135,8 +135,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   const Observability obs = assessObservability(samples, sphere->hardIron);
   if (obs.narrow()) {
     // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
-    // the radius near an algebraic solution; the data still move the
-    // directions they determine.
+    // the radius near an algebraic solution; the data still move the directions they determine.
     base.reportedPriors = base.priors;
     // Anchor at MotionCal's 10-element eigen solution (unweighted, as MotionCal): on a 30 deg
     // cap it is less biased than Li-Griffiths (0.284 vs 0.300 deg, 20 seeds). Its shape sigma
