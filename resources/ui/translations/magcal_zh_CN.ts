@@ -2,14 +2,14 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
-    <name>CalibrationWizard</name>
+    <name>magcal::ui::CalibrationWizard</name>
     <message>
         <source>Calibration wizard</source>
         <translation>校准向导</translation>
     </message>
 </context>
 <context>
-    <name>CollectPage</name>
+    <name>magcal::ui::CollectPage</name>
     <message>
         <source>front</source>
         <translation type="unfinished"></translation>
@@ -88,7 +88,7 @@
     </message>
 </context>
 <context>
-    <name>ConnectPage</name>
+    <name>magcal::ui::ConnectPage</name>
     <message>
         <source>AHRS under calibration</source>
         <translation>待校准的 AHRS</translation>
@@ -131,7 +131,7 @@
     </message>
 </context>
 <context>
-    <name>DevicePanel</name>
+    <name>magcal::ui::DevicePanel</name>
     <message>
         <source>disconnected</source>
         <translation>未连接</translation>
@@ -222,7 +222,7 @@
     </message>
 </context>
 <context>
-    <name>FinishPage</name>
+    <name>magcal::ui::FinishPage</name>
     <message>
         <source>8. Finish</source>
         <translation>8. 完成</translation>
@@ -282,7 +282,7 @@
     </message>
 </context>
 <context>
-    <name>FitPage</name>
+    <name>magcal::ui::FitPage</name>
     <message>
         <source>Residuals |W(m - b)| - R</source>
         <translation type="unfinished"></translation>
@@ -369,7 +369,7 @@
     </message>
 </context>
 <context>
-    <name>HeadingDataPage</name>
+    <name>magcal::ui::HeadingDataPage</name>
     <message>
         <source>Start recording</source>
         <translation>开始记录</translation>
@@ -456,7 +456,7 @@
     </message>
 </context>
 <context>
-    <name>LiveDashboard</name>
+    <name>magcal::ui::LiveDashboard</name>
     <message>
         <source>Field magnitude |B|</source>
         <translation>磁场强度 |B|</translation>
@@ -571,7 +571,7 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>magcal::ui::MainWindow</name>
     <message>
         <source>AHRS under calibration</source>
         <translation>待校准的 AHRS</translation>
@@ -678,7 +678,7 @@
     </message>
 </context>
 <context>
-    <name>TrainPage</name>
+    <name>magcal::ui::TrainPage</name>
     <message>
         <source>Training loss (mean squared correction error)</source>
         <translation type="unfinished"></translation>
@@ -749,7 +749,7 @@
     </message>
 </context>
 <context>
-    <name>ValidatePage</name>
+    <name>magcal::ui::ValidatePage</name>
     <message>
         <source>Held-out heading error against reference heading</source>
         <translation type="unfinished"></translation>
@@ -816,7 +816,7 @@
     </message>
 </context>
 <context>
-    <name>WritePage</name>
+    <name>magcal::ui::WritePage</name>
     <message>
         <source>Write calibration to the device</source>
         <translation>将校准写入设备</translation>
@@ -905,7 +905,7 @@
     </message>
 </context>
 <context>
-    <name>main</name>
+    <name>magcal::ui::main</name>
     <message>
         <source>Magnetometer calibration workstation</source>
         <translation type="unfinished"></translation>
