@@ -21,6 +21,7 @@ PACKAGES=(
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5charts5-dev libqt5svg5-dev libqt5opengl5-dev  # GUI
   libvtk9-qt-dev libvtk9-dev libopenmpi-dev   # 3-D view (Debian's VTK references MPI)
   xvfb xauth libgl1-mesa-dri  # GUI tests and screenshots without a display
+  fonts-wqy-microhei       # CJK glyphs for the Simplified Chinese user interface
   clang libclang-rt-14-dev    # libFuzzer targets for the protocol codecs
 )
 
