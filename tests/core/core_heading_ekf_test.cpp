@@ -95,6 +95,17 @@ TEST(AttitudeEkf, BeatsMadgwickOnBroadUndisturbedSlowRotation) {
   EXPECT_LT(smoothed, rmse);
 }
 
+// The default noise settings were chosen on trial 01; trial 04 (same sensor, rotation with five
+// rests) played no part in that choice, so it is the held-out check of those settings.
+TEST(AttitudeEkf, BeatsMadgwickOnHeldOutBroadTrialWithBreaks) {
+  const Broad b = readBroad("04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv");
+  ASSERT_GT(b.t.size(), 5000u);
+  double maxAbs = 0;
+  const double rmse = headingRmse(b, runEkf(b.t, b.gyr, b.acc, b.mag, EkfOptions{}), &maxAbs);
+  std::printf("BROAD 04 (held out) EKF heading RMSE %.3f deg (max %.3f)\n", rmse, maxAbs);
+  EXPECT_LT(rmse, 1.6);  // the dataset's Madgwick figure for slow trials
+}
+
 TEST(AttitudeEkf, RejectsTheFieldOfAnAttachedMagnet) {
   // Trial 32: a magnet 1 cm from the IMU from ~35 s to ~98 s. The filter must notice.
   const Broad b = readBroad("32_disturbed_attached_magnet_1cm_28p57Hz.csv");
