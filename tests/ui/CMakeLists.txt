@@ -11,5 +11,7 @@ foreach(source ${ui_tests})
   target_compile_definitions(${name} PRIVATE
     MAGCAL_TEST_DATA_DIR="${MAGCAL_TEST_DATA_DIR}" MAGCAL_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS gui)
+  # RUN_SERIAL: the wizard collects in real time; sharing the 2 cores with other tests slows it.
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS gui RUN_SERIAL TRUE
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
 endforeach()

@@ -30,7 +30,9 @@ class WizardTest : public QObject {
     CalibrationWizard wizard(&session, expected);
     auto& st = wizard.state();
     st.settings.collectTarget = 200;
-    st.settings.headingSeconds = 40;  // walking with 90 deg turns, as in the paper
+    // Walking with 90 deg turns, as in the paper: 12 s legs, so 60 s visit all four headings and
+    // the held-out blocks are not all at a heading the network never saw.
+    st.settings.headingSeconds = 60;
     st.settings.headingMotion = magcal::sim::Scenario::Walk;
     st.settings.headingBinsRequired = 10;
     st.settings.splitBlockS = 4;
@@ -54,9 +56,10 @@ class WizardTest : public QObject {
     shot("wizard_1_connect");
     wizard.next();
 
-    // 2. Collect until the coverage target is reached.
+    // 2. Collect until the coverage target is reached. The simulated unit turns in real time:
+    // 60 s on a quiet machine, 125 s seen on a loaded one, so the limit leaves room for both.
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::Collect));
-    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 90000);
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 240000);
     shot("wizard_2_collect");
     wizard.next();
     QVERIFY(st.raw.size() >= 200);
@@ -86,7 +89,7 @@ class WizardTest : public QObject {
 
     // 4. Heading data: the rig walks with turns; the streams are aligned.
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::HeadingData));
-    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 180000);
     QVERIFY(st.headingData.has_value());
     qInfo("heading data: %zu AHRS samples, offset %.1f ms", st.headingData->t.size(),
           st.headingData->alignment.offsetS * 1e3);
