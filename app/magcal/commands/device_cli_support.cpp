@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <iostream>
 
 #include "device/transport/open_transport.h"
 
@@ -48,6 +49,29 @@ std::string statisticsReport(const device::StreamStats& s) {
   if (s.state == device::StreamState::Vanished)
     out += "  device vanished: " + s.disconnectReason + " (data received before is kept)\n";
   return out;
+}
+
+SampleOutput::SampleOutput(const std::optional<std::string>& path) {
+  if (path) csv_ = std::make_unique<device::SampleCsvWriter>(*path);
+}
+
+void SampleOutput::write(const std::vector<Sample>& samples) {
+  for (const auto& s : samples) {
+    if (csv_) {
+      csv_->write(s);
+      continue;
+    }
+    if (!stdoutColumns_) {
+      stdoutColumns_ = device::CsvColumns::of(s);
+      std::cout << stdoutColumns_->header() << "\n";
+    }
+    std::cout << device::csvRow(s, *stdoutColumns_) << "\n";
+  }
+}
+
+void SampleOutput::close() {
+  if (csv_) csv_->close();
+  std::cout.flush();
 }
 
 }  // namespace magcal::cli

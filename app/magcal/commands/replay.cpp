@@ -33,29 +33,12 @@ int runReplay(const std::vector<std::string>& argv) {
         "port " + std::to_string(index) + " was recorded without a protocol; give --protocol");
   installStopHandlers();
   device::StreamReader stream(std::move(transport), codec::makeDecoder(protocol));
-  std::unique_ptr<device::SampleCsvWriter> csv;
-  if (output) csv = std::make_unique<device::SampleCsvWriter>(*output);
-  bool headerDone = false;
-  device::CsvColumns columns;
-  auto emit = [&](const std::vector<Sample>& samples) {
-    for (const auto& s : samples) {
-      if (csv) {
-        csv->write(s);
-      } else {
-        if (!headerDone) {
-          columns = device::CsvColumns::of(s);
-          std::cout << columns.header() << "\n";
-          headerDone = true;
-        }
-        std::cout << device::csvRow(s, columns) << "\n";
-      }
-    }
-  };
+  SampleOutput out(output);
   stream.start();
-  while (!stopRequested() && stream.running()) emit(stream.samples().waitAndTake(100));
+  while (!stopRequested() && stream.running()) out.write(stream.samples().waitAndTake(100));
   stream.stop();
-  emit(stream.samples().takeAll());
-  if (csv) csv->close();
+  out.write(stream.samples().takeAll());
+  out.close();
   auto stats = stream.stats();
   std::cerr << statisticsReport(stats);
   // The end of a recording is the expected way for a replay to finish.

@@ -27,24 +27,7 @@ int runStream(const std::vector<std::string>& argv) {
 
   installStopHandlers();
   auto stream = openStream(protocol, port, static_cast<int>(baud));
-  std::unique_ptr<device::SampleCsvWriter> csv;
-  if (output) csv = std::make_unique<device::SampleCsvWriter>(*output);
-  bool headerDone = false;
-  device::CsvColumns columns;
-  auto emit = [&](const std::vector<Sample>& samples) {
-    for (const auto& s : samples) {
-      if (csv) {
-        csv->write(s);
-        continue;
-      }
-      if (!headerDone) {
-        columns = device::CsvColumns::of(s);
-        std::cout << columns.header() << "\n";
-        headerDone = true;
-      }
-      std::cout << device::csvRow(s, columns) << "\n";
-    }
-  };
+  SampleOutput out(output);
   stream->start();
   if (args.flag("--configure")) {
     if (protocol != "xsens") throw UsageError("--configure is only for --protocol xsens");
@@ -62,16 +45,15 @@ int runStream(const std::vector<std::string>& argv) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   while (!stopRequested()) {
-    emit(stream->samples().waitAndTake(100));
+    out.write(stream->samples().waitAndTake(100));
     if (!stream->running()) break;  // vanished
     if (duration > 0 &&
         std::chrono::steady_clock::now() - t0 >= std::chrono::duration<double>(duration))
       break;
   }
   stream->stop();
-  emit(stream->samples().takeAll());
-  if (csv) csv->close();
-  std::cout.flush();
+  out.write(stream->samples().takeAll());
+  out.close();
   const auto stats = stream->stats();
   std::cerr << statisticsReport(stats);
   return stats.state == device::StreamState::Vanished ? kFailure : kOk;
