@@ -85,11 +85,14 @@ ErrorModel randomModel(unsigned seed) {
 SimulatedData simulate(const ScenarioOptions& o) {
   if (o.samples == 0) throw std::invalid_argument("simulate: samples must be positive");
   if (!(o.noise >= 0)) throw std::invalid_argument("simulate: noise must not be negative");
+  if (!(o.accelNoise >= 0))
+    throw std::invalid_argument("simulate: accelerometer noise must not be negative");
   SimulatedData d;
   d.options = o;
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::mt19937 accRng(o.seed * 2654435761u + 12345u);
   ErrorModel model = o.randomiseModel ? randomModel(o.seed) : defaultModel();
   model.noiseSigma = o.noise;
 
@@ -122,7 +125,9 @@ SimulatedData simulate(const ScenarioOptions& o) {
       raw += o.outlierSize * (0.5 + uni(rng)) * dir.normalized();
     }
     d.mag.push_back(raw * o.unitsPerMicrotesla);
-    d.accelerometer.push_back(q.conjugate() * gravityForceNed);
+    Eigen::Vector3d acc = q.conjugate() * gravityForceNed;
+    for (int k = 0; k < 3; ++k) acc(k) += o.accelNoise * gauss(accRng);
+    d.accelerometer.push_back(acc);
     d.bodyToNed.push_back(q);
     d.headingDeg.push_back(headingOf(q));
     d.outlier.push_back(out);

@@ -30,6 +30,9 @@ struct ScenarioOptions {
   double unitsPerMicrotesla = 1.0;  ///< 10 for mG, e.g. 6.7 for raw counts
   std::string unit = "uT";
   bool randomiseModel = true;  ///< draw the error model from the seed (else defaultModel())
+  /// Accelerometer white noise per axis, m/s^2 (a MEMS part at rest: about 0.02). Drawn from its
+  /// own generator, so the magnetometer readings do not depend on it.
+  double accelNoise = 0.02;
 };
 
 /// A typical small-sensor error model in uT: scale within a few %, non-orthogonality about 1 deg,
