@@ -80,6 +80,7 @@ HeadingMetrics computeHeadingMetrics(const std::vector<double>& t, const std::ve
     bin.count = s.count;
     bin.meanDeg = s.meanDeg;
     bin.rmsDeg = s.rmsDeg;
+    bin.maxAbsDeg = s.maxAbsDeg;
     m.bins.push_back(bin);
   }
   for (int k = 0; k <= 12; ++k) {
@@ -98,7 +99,8 @@ nlohmann::json toJson(const HeadingMetrics& m) {
     bins.push_back({{"center_deg", b.centerDeg},
                     {"count", b.count},
                     {"mean_deg", number(b.meanDeg)},
-                    {"rms_deg", number(b.rmsDeg)}});
+                    {"rms_deg", number(b.rmsDeg)},
+                    {"max_abs_deg", number(b.maxAbsDeg)}});
   j["bins"] = bins;
   nlohmann::json table = nlohmann::json::array();
   for (const auto& row : m.table) table.push_back({row[0], number(row[1])});

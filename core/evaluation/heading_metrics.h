@@ -23,6 +23,7 @@ struct BinStats {
   std::size_t count = 0;  ///< blocks in the bin
   double meanDeg = 0;
   double rmsDeg = 0;
+  double maxAbsDeg = 0;
 };
 
 struct HeadingMetrics {
