@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/calibration/algebraic_fit.h"
+#include "core/calibration/dip_calibration.h"
 #include "core/calibration/error_model.h"
 #include "core/calibration/fit_quality.h"
 #include "core/calibration/geometric_fit.h"
@@ -274,9 +275,28 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   if (candidates[chosen].note.empty() || candidates[chosen].note.rfind("replaced", 0) == 0)
     candidates[chosen].note = "chosen";
 
+  // Narrow tilt with an accelerometer: the joint fit with the constant dip replaces the
+  // anchored magnetometer-only one (dip_calibration.h); without one, today's path.
+  std::string dipNote;
+  if (obs.narrow() && !obs.planar() && !options.accelerometer.empty() &&
+      trials.back().model == FitModel::Full) {
+    if (auto dip = fitNarrowWithDip(samples, options, trials.back().options, trials.back().refined,
+                                    obs, dipNote)) {
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        candidates[i].chosen = i + 1 == candidates.size();
+        candidates[i].note = candidates[i].chosen
+                                 ? "chosen: fitted jointly with the accelerometer's constant dip"
+                                 : "refused on narrow tilt: the accelerometer's dip constrains the "
+                                   "full model";
+      }
+      dip->candidates = std::move(candidates);
+      return *dip;
+    }
+  }
   const Trial& t = trials[chosen];
   FitResult result = summarise(samples, options, t.model, t.options, t.refined, obs);
   result.candidates = std::move(candidates);
+  if (!dipNote.empty()) result.verdict.warnings.push_back(dipNote);
   return result;
 }
 }  // namespace magcal

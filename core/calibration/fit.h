@@ -29,10 +29,11 @@ struct FitOptions {
   bool robust = false;  ///< Cauchy M-estimator (IRLS) against transients, outliers
   std::optional<double> expectedFieldStrength;  ///< |B| from the world magnetic model, input units
   std::optional<double> expectedDipDeg;  ///< inclination from WMM: heading prediction, dip check
-  std::vector<Eigen::Vector3d> accelerometer;  ///< optional, one per sample: dip consistency check
-  unsigned seed = 1;                           ///< cross-validation folds
-  std::function<bool()> cancelled;             ///< optional, polled in long loops
-  std::string unit = "uT";  ///< unit of the samples ("uT", "mG", "G", "counts", ...)
+  /// Optional, one per sample: dip consistency check, and on narrow tilt the joint dip fit.
+  std::vector<Eigen::Vector3d> accelerometer;
+  unsigned seed = 1;                ///< cross-validation folds
+  std::function<bool()> cancelled;  ///< optional, polled in long loops
+  std::string unit = "uT";          ///< unit of the samples ("uT", "mG", "G", "counts", ...)
 };
 
 /// 1-sigma uncertainties from the fit covariance.
@@ -53,6 +54,21 @@ struct PhysicalParameters {
   Eigen::Matrix3d rotationToSymmetric = Eigen::Matrix3d::Identity();  ///< Q with U = Q W
   Eigen::Vector3d scaleSigma = Eigen::Vector3d::Zero();
   double alphaSigmaDeg = 0.0, betaSigmaDeg = 0.0, gammaSigmaDeg = 0.0;
+};
+
+/// Joint fit with the accelerometer's constant dip (narrow tilt with accelerometer data). The
+/// applied calibration stays the symmetric W; Q turns it into the accelerometer frame.
+struct AccelerometerAlignment {
+  bool used = false;
+  Eigen::Matrix3d rotation =
+      Eigen::Matrix3d::Identity();  ///< Q: accelerometer-frame field = Q W (m - b)
+  Eigen::Vector3d rotationDeg = Eigen::Vector3d::Zero();       ///< rotation vector of Q
+  Eigen::Vector3d rotationSigmaDeg = Eigen::Vector3d::Zero();  ///< 1-sigma per component
+  double dipDeg = 0.0;  ///< atan(|d| / H), the constant angle between field and horizontal
+  double dipSigmaDeg = 0.0;
+  double verticalComponent = 0.0;  ///< d = n.c, input units (sign: accelerometer convention)
+  double gravity = 0.0;            ///< median |a|, accelerometer units
+  std::size_t downweighted = 0;    ///< samples down-weighted (dynamic acceleration, robust)
 };
 
 struct Verdict {
@@ -86,6 +102,7 @@ struct FitResult {
   std::string terminationReason;
   std::size_t sampleCount = 0;
   std::size_t outliersDownweighted = 0;  ///< robust fit: samples with weight < 0.5
+  AccelerometerAlignment accelerometerAlignment;
 
   /// Readable multi-line summary (CLI, GUI and PDF print the same text).
   [[nodiscard]] std::string report() const;

@@ -92,7 +92,9 @@ SimulatedData simulate(const ScenarioOptions& o) {
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
+  // A distribution of its own too: std::normal_distribution caches its second value.
   std::mt19937 accRng(o.seed * 2654435761u + 12345u);
+  std::normal_distribution<double> accGauss(0.0, 1.0);
   ErrorModel model = o.randomiseModel ? randomModel(o.seed) : defaultModel();
   model.noiseSigma = o.noise;
 
@@ -126,7 +128,7 @@ SimulatedData simulate(const ScenarioOptions& o) {
     }
     d.mag.push_back(raw * o.unitsPerMicrotesla);
     Eigen::Vector3d acc = q.conjugate() * gravityForceNed;
-    for (int k = 0; k < 3; ++k) acc(k) += o.accelNoise * gauss(accRng);
+    for (int k = 0; k < 3; ++k) acc(k) += o.accelNoise * accGauss(accRng);
     d.accelerometer.push_back(acc);
     d.bodyToNed.push_back(q);
     d.headingDeg.push_back(headingOf(q));

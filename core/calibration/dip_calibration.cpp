@@ -1,0 +1,89 @@
+#include "core/calibration/dip_calibration.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/calibration/dip_fit.h"
+
+namespace magcal {
+namespace {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+}
+
+std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& samples,
+                                          const FitOptions& options,
+                                          const fit::RefineOptions& fullOptions,
+                                          const fit::Refined& fullFit,
+                                          const Observability& observability, std::string& why) {
+  fit::DipFitOptions o;
+  // Only real priors (plausible shape, weak centre, WMM strength): no anchor from the same data.
+  o.priors = fullOptions.reportedPriors.value_or(fullOptions.priors);
+  o.weights = fullOptions.weights;
+  o.robust = options.robust;
+  o.cancelled = options.cancelled;
+  fit::DipFitted dip;
+  try {
+    dip = fit::fitWithDip(samples, options.accelerometer, fullFit.theta, o);
+  } catch (const std::invalid_argument& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+  // An accelerometer that does not see gravity (motion, wrong time alignment) scatters the
+  // vertical component far beyond the magnetometer noise: do not trust it then.
+  const double magSigma = std::max(fullFit.sigmaEstimate, 1e-9 * dip.theta(3));
+  if (dip.sigmaVertical > 4.0 * magSigma) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "accelerometer not used for the dip fit: the field's vertical component scatters by "
+      << dip.sigmaVertical << " " << options.unit << " (magnetometer noise " << magSigma << ")";
+    why = s.str();
+    return std::nullopt;
+  }
+
+  // Hand summarise() the marginal information of (b, R, shape) with no priors to subtract.
+  fit::Refined refined;
+  refined.theta = dip.theta;
+  refined.information = dip.covariance.ldlt().solve(fit::Matrix9::Identity());
+  refined.information = 0.5 * (refined.information + refined.information.transpose()).eval();
+  refined.residualRms = dip.residualRms;
+  refined.sigmaEstimate = 1.0;
+  refined.iterations = dip.iterations;
+  refined.termination = "joint dip fit, " + dip.termination;
+  refined.downweighted = dip.downweighted;
+  fit::RefineOptions ro = fullOptions;
+  ro.shape = fit::Shape::Full;
+  ro.noiseSigma = 1.0;
+  ro.priors.sigma.setZero();
+  ro.reportedPriors.reset();
+  FitResult r = summarise(samples, options, FitModel::Full, ro, refined, observability);
+  r.outliersDownweighted = options.robust ? dip.downweighted : 0;
+
+  AccelerometerAlignment& a = r.accelerometerAlignment;
+  a.used = true;
+  a.rotation = dip.rotation;
+  a.rotationDeg = dip.rotationVector * kDeg;
+  a.rotationSigmaDeg = dip.rotationCovariance.diagonal().cwiseMax(0.0).cwiseSqrt() * kDeg;
+  a.dipDeg = std::atan2(std::abs(dip.vertical), dip.horizontal) * kDeg;
+  a.dipSigmaDeg = dip.dipSigma * kDeg;
+  const double scale = r.calibration.fieldStrength / dip.theta(3);  // det-pinned units
+  a.verticalComponent = dip.vertical * scale;
+  a.gravity = dip.gravity;
+  a.downweighted = dip.downweighted;
+  for (auto& w : r.verdict.warnings)
+    if (w.rfind("narrow tilt", 0) == 0) {
+      std::ostringstream s;
+      s.setf(std::ios::fixed);
+      s.precision(2);
+      s << "narrow tilt: sample directions cover only a cap of the sphere; fitted jointly with "
+           "the accelerometer's constant dip ("
+        << a.dipDeg << " +- " << a.dipSigmaDeg << " deg); the applied W is symmetric, the "
+        << "magnetometer-to-accelerometer rotation Q (" << dip.rotationVector.norm() * kDeg
+        << " deg) is reported beside it";
+      w = s.str();
+    }
+  return r;
+}
+
+}  // namespace magcal
