@@ -1,3 +1,4 @@
+#include <QDateTime>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -72,10 +73,14 @@ CollectPage::CollectPage(WizardState& state)
   layout->addWidget(view_, 3);
   layout->addLayout(side, 2);
   reconnect_->hide();
+  deviceState_->setWordWrap(true);
+  deviceState_->setTextFormat(Qt::RichText);
+  progress_->setFormat(tr("%p % of the target count"));
   connect(forceButton_, &QPushButton::clicked, this, &CollectPage::forceRequested);
   connect(reconnect_, &QPushButton::clicked, this, [this] {
-    if (auto* l = s_.session->link(DeviceRole::Ahrs))
-      s_.session->connectDevice(DeviceRole::Ahrs, l->choice());
+    // The same device as before, also after an explicit disconnect (the link is gone then).
+    if (auto c = s_.session->lastChoice(DeviceRole::Ahrs))
+      s_.session->connectDevice(DeviceRole::Ahrs, *c);
   });
   auto* timer = new QTimer(this);
   timer->setInterval(250);
@@ -96,20 +101,49 @@ void CollectPage::initializePage() {
                          [this](DeviceRole role, const std::vector<Sample>& samples) {
                            if (role == DeviceRole::Ahrs) onSamples(samples);
                          });
-  statusConn_ = connect(
-      s_.session, &DeviceSession::statusChanged, this,
-      [this](DeviceRole role, const LinkStatus& st) {
-        if (role != DeviceRole::Ahrs) return;
-        const bool lost = st.state == LinkState::Lost || st.state == LinkState::Disconnected;
-        reconnect_->setVisible(lost);
-        deviceState_->setText(lost ? tr("<b style='color:#d62728'>AHRS %1.</b> The %2 samples "
-                                        "collected so far are kept; reconnect to go on.")
-                                         .arg(toText(st.state))
-                                         .arg(accepted())
-                                   : QString());
-      });
+  statusConn_ = connect(s_.session, &DeviceSession::statusChanged, this,
+                        [this](DeviceRole role, const LinkStatus& st) {
+                          if (role == DeviceRole::Ahrs) showDeviceState(st);
+                        });
+  lostAt_.clear();
+  showDeviceState(s_.session->status(DeviceRole::Ahrs));
   refreshFigures();
 }
+
+void CollectPage::showDeviceState(const LinkStatus& st) {
+  const bool lost = st.state == LinkState::Lost || st.state == LinkState::Disconnected;
+  reconnect_->setVisible(lost);
+  if (lost) {
+    // The moment and the count are taken when the loss is first seen, so the text stays true.
+    if (lostAt_.isEmpty()) {
+      lostAt_ = QTime::currentTime().toString(QStringLiteral("HH:mm:ss"));
+      keptAtLoss_ = accepted();
+    }
+    const QString what =
+        st.state == LinkState::Lost ? tr("disconnected") : tr("closed (not connected)");
+    QString text = tr("<b style='color:#d62728'>AHRS %1 at %2, %3 samples kept.</b> Reconnect "
+                      "to go on; the count continues from %3.")
+                       .arg(what, lostAt_)
+                       .arg(keptAtLoss_);
+    if (!st.detail.isEmpty())
+      text += QStringLiteral("<br><small>%1</small>").arg(st.detail.toHtmlEscaped());
+    deviceState_->setText(text);
+  } else if (!lostAt_.isEmpty() &&
+             (st.state == LinkState::Streaming || st.state == LinkState::ChecksumErrors)) {
+    deviceState_->setText(tr("<span style='color:#2ca02c'>AHRS reconnected at %1; collection "
+                             "resumed at %2 samples.</span>")
+                              .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")))
+                              .arg(keptAtLoss_));
+    lostAt_.clear();
+  } else if (lostAt_.isEmpty() && st.state != LinkState::Streaming &&
+             st.state != LinkState::ChecksumErrors) {
+    deviceState_->setText(tr("AHRS: %1").arg(toText(st.state)));
+  } else if (st.state == LinkState::Streaming && deviceState_->text().startsWith(tr("AHRS: "))) {
+    deviceState_->clear();
+  }
+}
+
+QString CollectPage::deviceStateText() const { return deviceState_->text(); }
 
 void CollectPage::cleanupPage() {
   disconnect(samplesConn_);
@@ -130,12 +164,12 @@ void CollectPage::onSamples(const std::vector<Sample>& samples) {
 void CollectPage::refreshFigures() {
   const auto& raw = acceptance_.accepted();
   progress_->setValue(static_cast<int>(std::min(raw.size(), s_.settings.collectTarget)));
-  progress_->setFormat(tr("%v of %m samples"));
   if (raw.size() < 10) {
-    figures_->setText(
-        tr("<b>%1</b> samples accepted (minimum spacing %2 uT). Start rotating the unit.")
-            .arg(raw.size())
-            .arg(acceptance_.minimumSpacing(), 0, 'f', 1));
+    figures_->setText(tr("Accepted <b>%1</b> spaced samples (target %2, minimum spacing %3 uT). "
+                         "Start rotating the unit.")
+                          .arg(raw.size())
+                          .arg(s_.settings.collectTarget)
+                          .arg(acceptance_.minimumSpacing(), 0, 'f', 1));
     return;
   }
   Eigen::Vector3d centre;
@@ -152,14 +186,18 @@ void CollectPage::refreshFigures() {
         .arg(v < limit ? QStringLiteral("#2ca02c") : QStringLiteral("#d62728"))
         .arg(v, 0, 'f', 1);
   };
+  // One progress statement: what is counted, against which target, and the coverage gate; the
+  // finer quality figures follow below it.
   figures_->setText(
-      tr("<b>%1</b> samples accepted (spacing %2 uT)<br>"
-         "coverage %3 % of 100 regions<br>gaps %4 (limit 15 %)<br>variance %5 (limit 4.5 %)<br>"
-         "wobble %6 (limit 4 %)<br>fit error %7 (limit 5 %)<br>rough |B| %8 uT")
+      tr("Accepted <b>%1</b> spaced samples (target %2) - coverage <b>%3 %</b> of regions, "
+         "gaps %4 (limit %5 %)<br><small>spacing %6 uT; variance %7 (limit 4.5 %), wobble %8 "
+         "(limit 4 %), fit error %9 (limit 5 %), rough |B| %10 uT</small>")
           .arg(raw.size())
-          .arg(acceptance_.minimumSpacing(), 0, 'f', 1)
+          .arg(s_.settings.collectTarget)
           .arg(c.fraction * 100, 0, 'f', 0)
-          .arg(mark(c.gapsPercent, 15.0))
+          .arg(mark(c.gapsPercent, s_.settings.gapsLimitPercent))
+          .arg(s_.settings.gapsLimitPercent, 0, 'f', 0)
+          .arg(acceptance_.minimumSpacing(), 0, 'f', 1)
           .arg(mark(c.variancePercent, 4.5))
           .arg(mark(c.wobblePercent, 4.0))
           .arg(mark(c.fitErrorPercent, 5.0))

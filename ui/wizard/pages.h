@@ -49,9 +49,12 @@ class CollectPage : public QWizardPage {
   [[nodiscard]] bool validatePage() override;
   [[nodiscard]] std::size_t accepted() const { return acceptance_.accepted().size(); }
   void force() { forceRequested(); }
+  /// The device line: empty while streaming, "AHRS disconnected at ..., N samples kept" when lost.
+  [[nodiscard]] QString deviceStateText() const;
 
  private:
   void onSamples(const std::vector<Sample>& samples);
+  void showDeviceState(const LinkStatus& status);
   void refreshFigures();
   void forceRequested();
   WizardState& s_;
@@ -67,6 +70,8 @@ class CollectPage : public QWizardPage {
   bool targetReached_ = false;
   bool forced_ = false;
   double gaps_ = 100.0;
+  QString lostAt_;  ///< time the AHRS was lost, empty while connected
+  std::size_t keptAtLoss_ = 0;
   QMetaObject::Connection samplesConn_, statusConn_;
 };
 
@@ -169,14 +174,19 @@ class ValidatePage : public QWizardPage {
   explicit ValidatePage(WizardState& state);
   void initializePage() override;
   [[nodiscard]] bool isComplete() const override;
+  /// Table 1 by heading bin: a row per 30 deg bin, N and mean / RMS / max per method.
+  [[nodiscard]] const QTableWidget* binTable() const { return bins_; }
 
  private:
   void evaluate();
+  void fillBins();
   WizardState& s_;
-  QTextEdit* table_;
+  QTableWidget* bins_;
+  QTableWidget* summary_;
   TimeChart* errorPlot_;
   QDoubleSpinBox* rmsLimit_;
   QDoubleSpinBox* maxLimit_;
+  QDoubleSpinBox* margin_;
   QLabel* verdict_;
   QCheckBox* override_;
 };
