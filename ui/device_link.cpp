@@ -6,14 +6,20 @@
 #include "device/stream/host_clock.h"
 #include "device/stream/stream_reader.h"
 #include "device/transport/open_transport.h"
+#include "device/transport/replay_transport.h"
 #include "device/writeback/calibration_writer.h"
+#include "ui/recording_tap.h"
 #include "ui/simulated_rig.h"
 
 namespace magcal::ui {
 
 DeviceLink::DeviceLink(DeviceChoice choice, std::unique_ptr<device::StreamReader> reader,
-                       std::shared_ptr<SimulatedRig> rig)
-    : choice_(std::move(choice)), reader_(std::move(reader)), rig_(std::move(rig)) {}
+                       std::shared_ptr<SimulatedRig> rig, RecordingTap* tap)
+    : choice_(std::move(choice)), reader_(std::move(reader)), rig_(std::move(rig)), tap_(tap) {}
+
+void DeviceLink::setRecorder(std::shared_ptr<device::Recorder> recorder, std::uint8_t port) {
+  if (tap_) tap_->setRecorder(std::move(recorder), port);
+}
 
 DeviceLink::~DeviceLink() {
   if (reader_) reader_->stop();
@@ -99,9 +105,12 @@ std::unique_ptr<DeviceLink> startLink(const DeviceChoice& choice,
                                       std::unique_ptr<device::Transport> transport,
                                       std::shared_ptr<SimulatedRig> rig) {
   auto decoder = codec::makeDecoder(choice.protocol.toStdString());
-  auto reader = std::make_unique<device::StreamReader>(std::move(transport), std::move(decoder));
+  // Every live link goes through a tap, so the dashboard can start recording at any moment.
+  auto tapped = std::make_unique<RecordingTap>(std::move(transport));
+  RecordingTap* tap = tapped.get();
+  auto reader = std::make_unique<device::StreamReader>(std::move(tapped), std::move(decoder));
   reader->start();
-  return std::make_unique<DeviceLink>(choice, std::move(reader), std::move(rig));
+  return std::make_unique<DeviceLink>(choice, std::move(reader), std::move(rig), tap);
 }
 }  // namespace
 
@@ -114,6 +123,11 @@ std::unique_ptr<DeviceLink> openSimulatedLink(const DeviceChoice& choice,
                                               std::shared_ptr<SimulatedRig> rig) {
   if (!transport) throw std::runtime_error("simulated device: link already in use");
   return startLink(choice, std::move(transport), std::move(rig));
+}
+
+std::unique_ptr<DeviceLink> openReplayLink(const DeviceChoice& choice, const std::string& path,
+                                           std::size_t port, double speed) {
+  return startLink(choice, std::make_unique<device::ReplayTransport>(path, port, speed), nullptr);
 }
 
 }  // namespace magcal::ui

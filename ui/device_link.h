@@ -13,19 +13,21 @@
 #include "ui/device_panel.h"
 
 namespace magcal::device {
+class Recorder;
 class StreamReader;
 class Transport;
 }  // namespace magcal::device
 
 namespace magcal::ui {
 
+class RecordingTap;
 class SimulatedRig;
 
 class DeviceLink {
  public:
   /// Takes over a started reader; `rig` keeps a simulated device alive while the link is open.
   DeviceLink(DeviceChoice choice, std::unique_ptr<device::StreamReader> reader,
-             std::shared_ptr<SimulatedRig> rig);
+             std::shared_ptr<SimulatedRig> rig, RecordingTap* tap = nullptr);
   ~DeviceLink();
   /// Everything decoded since the last call; never blocks.
   std::vector<Sample> take();
@@ -40,11 +42,14 @@ class DeviceLink {
   [[nodiscard]] const DeviceChoice& choice() const { return choice_; }
   [[nodiscard]] std::string identity() const;
   [[nodiscard]] bool simulated() const { return rig_ != nullptr; }
+  /// Raw bytes from now on also go to `recorder` as its port `port` (nullptr: stop recording).
+  void setRecorder(std::shared_ptr<device::Recorder> recorder, std::uint8_t port);
 
  private:
   DeviceChoice choice_;
   std::unique_ptr<device::StreamReader> reader_;
   std::shared_ptr<SimulatedRig> rig_;
+  RecordingTap* tap_;  ///< owned by the reader's transport chain
   std::uint64_t lastChecksumErrors_ = 0;
   double lastErrorCheck_ = 0;
   bool recentErrors_ = false;
@@ -57,5 +62,9 @@ std::unique_ptr<DeviceLink> openPortLink(const DeviceChoice& choice);
 std::unique_ptr<DeviceLink> openSimulatedLink(const DeviceChoice& choice,
                                               std::unique_ptr<device::Transport> transport,
                                               std::shared_ptr<SimulatedRig> rig);
+/// Plays port `port` of a raw recording at `speed` (1 real time, k faster, 0 as fast as read);
+/// throws magcal::InputError naming the file when it is not a recording.
+std::unique_ptr<DeviceLink> openReplayLink(const DeviceChoice& choice, const std::string& path,
+                                           std::size_t port, double speed);
 
 }  // namespace magcal::ui

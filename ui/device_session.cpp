@@ -5,6 +5,8 @@
 #include <QStandardPaths>
 #include <optional>
 
+#include "device/recording/recorder.h"
+#include "device/recording/recording_reader.h"
 #include "ui/device_link.h"
 #include "ui/simulated_rig.h"
 
@@ -27,6 +29,7 @@ DeviceSession::DeviceSession(QObject* parent) : QObject(parent) {
 }
 
 DeviceSession::~DeviceSession() {
+  stopRecording();
   for (auto& l : links_) l.reset();
   rig_.reset();
 }
@@ -68,6 +71,16 @@ std::shared_ptr<SimulatedRig> DeviceSession::rigFor(DeviceRole role, const Devic
 void DeviceSession::connectDevice(DeviceRole role, const DeviceChoice& choice) {
   auto& link = links_[index(role)];
   link.reset();
+  if (replaying()) {
+    // Going live again ends the replay: the other replayed link goes too.
+    replayPath_.clear();
+    for (auto& l : links_) l.reset();
+    for (DeviceRole r : {DeviceRole::Ahrs, DeviceRole::Reference}) {
+      status_[index(r)] = LinkStatus{};
+      if (r != role) emit statusChanged(r, status_[index(r)]);
+    }
+  }
+  lastChoice_[index(role)] = choice;
   LinkStatus s;
   try {
     if (choice.simulated()) {
@@ -83,6 +96,7 @@ void DeviceSession::connectDevice(DeviceRole role, const DeviceChoice& choice) {
     } else {
       link = openPortLink(choice);
     }
+    attachRecorder(role);
     s = link->status();
   } catch (const std::exception& e) {
     link.reset();
@@ -121,6 +135,69 @@ bool DeviceSession::isStreaming(DeviceRole role) const {
 }
 
 DeviceLink* DeviceSession::link(DeviceRole role) const { return links_[index(role)].get(); }
+
+std::optional<DeviceChoice> DeviceSession::lastChoice(DeviceRole role) const {
+  return lastChoice_[index(role)];
+}
+
+void DeviceSession::attachRecorder(DeviceRole role) {
+  if (links_[index(role)] && recorder_)
+    links_[index(role)]->setRecorder(recorder_, static_cast<std::uint8_t>(index(role)));
+}
+
+void DeviceSession::startRecording(const QString& path) {
+  stopRecording();
+  // Port order is fixed (0 AHRS, 1 reference) so a replay knows which stream is which.
+  std::vector<device::RecordedPort> ports;
+  for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
+    const auto& c = links_[index(role)] ? std::optional<DeviceChoice>(links_[index(role)]->choice())
+                                        : lastChoice_[index(role)];
+    ports.push_back(
+        {c ? c->port.toStdString() : std::string(), c ? c->protocol.toStdString() : std::string()});
+  }
+  recorder_ = std::make_shared<device::Recorder>(path.toStdString(), ports);
+  recordingPath_ = path;
+  for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) attachRecorder(role);
+}
+
+void DeviceSession::stopRecording() {
+  for (auto& l : links_)
+    if (l) l->setRecorder(nullptr, 0);
+  recorder_.reset();  // a chunk in flight holds its own reference; the file closes after it
+}
+
+void DeviceSession::startReplay(const QString& path, double speed) {
+  stopRecording();
+  std::vector<device::RecordedPort> ports;
+  {
+    device::RecordingReader reader(path.toStdString());  // refuses what is not a recording
+    ports = reader.ports();
+  }
+  for (auto& l : links_) l.reset();
+  rig_.reset();
+  replayPath_ = path;
+  for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
+    const std::size_t i = index(role);
+    LinkStatus s;
+    if (i < ports.size() && !ports[i].protocol.empty()) {
+      const DeviceChoice c{QString::fromStdString(ports[i].protocol),
+                           QStringLiteral("replay:") + path, 115200};
+      links_[i] = openReplayLink(c, path.toStdString(), i, speed);
+      s = links_[i]->status();
+    } else {
+      s.detail = tr("not in the recording");
+    }
+    status_[i] = s;
+    emit statusChanged(role, s);
+  }
+}
+
+bool DeviceSession::replayFinished() const {
+  if (!replaying()) return false;
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (links_[i] && status_[i].state != LinkState::Lost) return false;
+  return true;
+}
 
 void DeviceSession::poll() {
   for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {

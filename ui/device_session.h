@@ -4,14 +4,20 @@
 // the GUI never blocks on a port. A link that dies keeps what it delivered and reports Lost.
 // "Simulated devices" share one in-process rig (simulated_rig.h) whose AHRS has a flash file.
 #include <QObject>
+#include <QString>
 #include <QTimer>
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/common/sample.h"
 #include "device/simulator/motion.h"
 #include "ui/device_panel.h"
+
+namespace magcal::device {
+class Recorder;
+}
 
 namespace magcal::ui {
 
@@ -30,6 +36,24 @@ class DeviceSession : public QObject {
   [[nodiscard]] LinkStatus status(DeviceRole role) const;
   [[nodiscard]] bool isStreaming(DeviceRole role) const;
   [[nodiscard]] DeviceLink* link(DeviceRole role) const;
+  /// What connectDevice() was last given for the role (also after a disconnect or loss), so
+  /// "Reconnect" reopens the same device.
+  [[nodiscard]] std::optional<DeviceChoice> lastChoice(DeviceRole role) const;
+
+  /// Records the raw bytes of both links (port 0 AHRS, port 1 reference) into a new file with
+  /// device::Recorder (crash-safe); links connected later are recorded too. Throws
+  /// device::TransportError naming the path (e.g. the file exists).
+  void startRecording(const QString& path);
+  void stopRecording();
+  [[nodiscard]] bool recording() const { return recorder_ != nullptr; }
+  [[nodiscard]] QString recordingPath() const { return recordingPath_; }
+  /// Closes the live links and plays a recording into them instead (speed 1 real time, k faster,
+  /// 0 as fast as possible); throws magcal::InputError naming the file when it is not one.
+  void startReplay(const QString& path, double speed);
+  [[nodiscard]] bool replaying() const { return !replayPath_.isEmpty(); }
+  /// True once every replayed port reached its end (or a recorded disconnect).
+  [[nodiscard]] bool replayFinished() const;
+  [[nodiscard]] QString replayPath() const { return replayPath_; }
 
   /// Motion of the simulated rig (tumble for collection, walk/turntable for heading data); the
   /// simulated links are reopened on a new rig with the same flash file.
@@ -46,7 +70,11 @@ class DeviceSession : public QObject {
   void poll();
   std::shared_ptr<SimulatedRig> rigFor(DeviceRole role, const DeviceChoice& choice);
   std::array<std::unique_ptr<DeviceLink>, 2> links_;
+  void attachRecorder(DeviceRole role);
   std::array<LinkStatus, 2> status_;
+  std::array<std::optional<DeviceChoice>, 2> lastChoice_;
+  std::shared_ptr<device::Recorder> recorder_;
+  QString recordingPath_, replayPath_;
   std::shared_ptr<SimulatedRig> rig_;
   std::array<bool, 2> rigEndTaken_{false, false};
   sim::Scenario scenario_ = sim::Scenario::Tumble;

@@ -1,17 +1,28 @@
 #include "ui/live_dashboard.h"
 
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "core/heading/angles.h"
+#include "ui/device_session.h"
 #include "ui/point_cloud_view.h"
+#include "ui/recording_summary.h"
 #include "ui/sample_math.h"
 #include "ui/time_chart.h"
 
@@ -79,13 +90,37 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent) {
                         3 * bins_->verticalHeader()->defaultSectionSize() + 6);
   bins_->setToolTip(tr("Heading error binned by reference heading (bin centres)"));
 
+  // Record / replay: one line, so a field engineer sees which file and how much is in it.
+  record_ = new QPushButton(tr("Record..."), this);
+  record_->setCheckable(true);
+  record_->setToolTip(tr("Record both raw streams into a crash-safe recording file"));
+  replay_ = new QPushButton(tr("Replay..."), this);
+  replay_->setToolTip(tr("Play a recording back into the dashboard instead of the devices"));
+  speed_ = new QComboBox(this);
+  speed_->addItem(tr("real time"), 1.0);
+  speed_->addItem(tr("4x"), 4.0);
+  speed_->addItem(tr("16x"), 16.0);
+  speed_->addItem(tr("as fast as possible"), 0.0);
+  speed_->setToolTip(tr("Replay speed"));
+  recordStatus_ = new QLabel(this);
+  recordStatus_->setTextFormat(Qt::RichText);
+  recordStatus_->setWordWrap(true);
+  connect(record_, &QPushButton::clicked, this, &LiveDashboard::recordClicked);
+  connect(replay_, &QPushButton::clicked, this, &LiveDashboard::replayClicked);
+  auto* recordRow = new QHBoxLayout;
+  recordRow->addWidget(record_);
+  recordRow->addWidget(replay_);
+  recordRow->addWidget(speed_);
+  recordRow->addWidget(recordStatus_, 1);
+
   auto* statsBox = new QWidget(this);
   auto* statsLayout = new QGridLayout(statsBox);
-  statsLayout->addWidget(new QLabel(tr("Statistics window"), statsBox), 0, 0);
-  statsLayout->addWidget(window_, 0, 1);
-  statsLayout->addWidget(summary_, 1, 0, 1, 2);
-  statsLayout->addWidget(calibrationLabel_, 2, 0, 1, 2);
-  statsLayout->addWidget(bins_, 3, 0, 1, 2);
+  statsLayout->addLayout(recordRow, 0, 0, 1, 2);
+  statsLayout->addWidget(new QLabel(tr("Statistics window"), statsBox), 1, 0);
+  statsLayout->addWidget(window_, 1, 1);
+  statsLayout->addWidget(summary_, 2, 0, 1, 2);
+  statsLayout->addWidget(calibrationLabel_, 3, 0, 1, 2);
+  statsLayout->addWidget(bins_, 4, 0, 1, 2);
 
   statsBox->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
   auto* right = new QWidget;
@@ -108,6 +143,7 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent) {
   auto* timer = new QTimer(this);
   timer->setInterval(250);
   connect(timer, &QTimer::timeout, this, &LiveDashboard::refreshStatistics);
+  connect(timer, &QTimer::timeout, this, &LiveDashboard::refreshRecordStatus);
   timer->start();
   setCalibration(calibration_, tr("none (identity)"));
   view_->setCalibration(std::nullopt);  // nothing fitted yet: no ellipsoid to draw
@@ -135,7 +171,9 @@ void LiveDashboard::clear() {
   for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->clearAll();
   stats_.clear();
   t0_ = -1.0;
-  ahrsCount_ = pairedCount_ = 0;
+  ahrsCount_ = pairedCount_ = refCount_ = decimate_ = 0;
+  lastRefHeading_.reset();
+  lastRefTime_ = -1e9;
 }
 
 void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& samples) {
@@ -143,6 +181,7 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
     if (t0_ < 0) t0_ = s.hostTime;
     const double t = s.hostTime - t0_;
     if (role == DeviceRole::Reference) {
+      ++refCount_;
       if (auto h = reportedHeading(s)) {
         lastRefHeading_ = h;
         lastRefTime_ = s.hostTime;
@@ -200,6 +239,120 @@ void LiveDashboard::refreshStatistics() {
     set(1, QString::number(s.count));
     set(2, s.count ? QString::number(s.mean, 'f', 2) : QStringLiteral("-"));
     set(3, s.count ? QString::number(s.rms, 'f', 2) : QStringLiteral("-"));
+  }
+}
+
+}  // namespace magcal::ui
+
+namespace magcal::ui {
+
+void LiveDashboard::attachSession(DeviceSession* session) {
+  session_ = session;
+  refreshRecordStatus();
+}
+
+void LiveDashboard::startRecording(const QString& path) {
+  if (!session_) return;
+  clear();  // the dashboard's counts and statistics then describe exactly this recording
+  recordedSummary_.clear();
+  session_->startRecording(path);
+  refreshRecordStatus();
+}
+
+void LiveDashboard::stopRecording() {
+  if (!session_ || !session_->recording()) return;
+  const QString path = session_->recordingPath();
+  session_->stopRecording();
+  try {
+    const RecordingSummary r = summarizeRecording(path.toStdString());
+    const double seconds = r.ports.empty() ? 0.0 : r.ports[0].lastTime - r.ports[0].firstTime;
+    recordedSummary_ = tr("Recorded <b>%1</b>: AHRS %2 samples, reference %3 samples (%4 s)")
+                           .arg(QFileInfo(path).fileName().toHtmlEscaped())
+                           .arg(r.ports.size() > 0 ? r.ports[0].samples : 0)
+                           .arg(r.ports.size() > 1 ? r.ports[1].samples : 0)
+                           .arg(seconds, 0, 'f', 1);
+  } catch (const std::exception& e) {
+    recordedSummary_ =
+        tr("Recording %1 cannot be read back: %2")
+            .arg(path.toHtmlEscaped(), QString::fromStdString(e.what()).toHtmlEscaped());
+  }
+  refreshRecordStatus();
+}
+
+void LiveDashboard::startReplay(const QString& path, double speed) {
+  if (!session_) return;
+  if (session_->recording()) stopRecording();
+  clear();
+  recordedSummary_.clear();
+  session_->startReplay(path, speed);
+  refreshRecordStatus();
+}
+
+QString LiveDashboard::recordStatusText() const { return recordStatus_->text(); }
+
+void LiveDashboard::refreshRecordStatus() {
+  const bool recording = session_ && session_->recording();
+  record_->setEnabled(session_ != nullptr);
+  replay_->setEnabled(session_ != nullptr && !recording);
+  record_->setChecked(recording);
+  record_->setText(recording ? tr("Stop recording") : tr("Record..."));
+  if (recording) {
+    recordStatus_->setText(
+        tr("<b style='color:#d62728'>&#9679; Recording</b> to <b>%1</b>: AHRS %2, reference %3 "
+           "samples")
+            .arg(QFileInfo(session_->recordingPath()).fileName().toHtmlEscaped())
+            .arg(ahrsCount_)
+            .arg(refCount_));
+  } else if (session_ && session_->replaying()) {
+    const QString file = QFileInfo(session_->replayPath()).fileName().toHtmlEscaped();
+    recordStatus_->setText(
+        session_->replayFinished()
+            ? tr("Replay of <b>%1</b> finished: AHRS %2, reference %3 samples").arg(file)
+            : tr("<b style='color:#1f77b4'>&#9654; Replaying</b> <b>%1</b>: AHRS %2, reference "
+                 "%3 samples")
+                  .arg(file));
+    recordStatus_->setText(recordStatus_->text().arg(ahrsCount_).arg(refCount_));
+  } else {
+    recordStatus_->setText(recordedSummary_.isEmpty() ? tr("Not recording") : recordedSummary_);
+  }
+}
+
+void LiveDashboard::recordClicked() {
+  if (!session_) return;
+  if (session_->recording()) {
+    stopRecording();
+    return;
+  }
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  const QString name = QStringLiteral("magcal-") +
+                       QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) +
+                       QStringLiteral(".magrec");
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Record both streams to"), QDir(dir).filePath(name),
+                                   tr("MagCal recordings (*.magrec)"));
+  if (path.isEmpty()) {
+    refreshRecordStatus();
+    return;
+  }
+  try {
+    startRecording(path);
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot record"), QString::fromStdString(e.what()));
+  }
+  refreshRecordStatus();
+}
+
+void LiveDashboard::replayClicked() {
+  if (!session_) return;
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Replay a recording"),
+      QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation),
+      tr("MagCal recordings (*.magrec);;All files (*)"));
+  if (path.isEmpty()) return;
+  try {
+    startReplay(path, speed_->currentData().toDouble());
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot replay"), QString::fromStdString(e.what()));
   }
 }
 

@@ -11,13 +11,16 @@
 #include "ui/device_panel.h"
 #include "ui/live_statistics.h"
 
+class QComboBox;
 class QLabel;
+class QPushButton;
 class QTableWidget;
 class QTabWidget;
 class QDoubleSpinBox;
 
 namespace magcal::ui {
 
+class DeviceSession;
 class PointCloudView;
 class TimeChart;
 
@@ -42,13 +45,36 @@ class LiveDashboard : public QWidget {
   [[nodiscard]] const LiveStatistics& statistics() const { return stats_; }
   [[nodiscard]] std::size_t ahrsSamples() const { return ahrsCount_; }
   [[nodiscard]] std::size_t pairedSamples() const { return pairedCount_; }
+  [[nodiscard]] std::size_t referenceSamples() const { return refCount_; }
+
+  /// The session whose links the Record / Replay buttons drive.
+  void attachSession(DeviceSession* session);
+  /// Record: clears the dashboard and records both streams raw into `path` (a new file).
+  /// Throws with the path named when the file cannot be created.
+  void startRecording(const QString& path);
+  /// Stops recording and shows what the file holds (decoded sample counts per stream).
+  void stopRecording();
+  /// Replay: clears the dashboard and plays `path` back at `speed` (1 real time, 0 fastest).
+  /// Throws magcal::InputError naming the file when it is not a recording.
+  void startReplay(const QString& path, double speed);
+  /// The record / replay line as shown (file name and sample counts).
+  [[nodiscard]] QString recordStatusText() const;
 
  public slots:
   void addSamples(magcal::ui::DeviceRole role, const std::vector<magcal::Sample>& samples);
 
  private:
   void refreshStatistics();
+  void refreshRecordStatus();
+  void recordClicked();
+  void replayClicked();
   PointCloudView* view_;
+  DeviceSession* session_ = nullptr;
+  QPushButton* record_;
+  QPushButton* replay_;
+  QComboBox* speed_;
+  QLabel* recordStatus_;
+  QString recordedSummary_;  ///< after Stop: what the file holds
   TimeChart* field_;
   TimeChart* dip_;
   TimeChart* heading_;
@@ -67,7 +93,7 @@ class LiveDashboard : public QWidget {
   std::optional<double> lastRefHeading_;
   double lastRefTime_ = -1e9;
   double t0_ = -1.0;
-  std::size_t ahrsCount_ = 0, pairedCount_ = 0, decimate_ = 0;
+  std::size_t ahrsCount_ = 0, pairedCount_ = 0, refCount_ = 0, decimate_ = 0;
 };
 
 }  // namespace magcal::ui

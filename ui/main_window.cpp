@@ -21,6 +21,7 @@
 #include "ui/live_dashboard.h"
 #include "ui/point_cloud_view.h"
 #include "ui/preferences_dialog.h"
+#include "ui/session_file.h"
 #include "ui/wizard/calibration_wizard.h"
 
 namespace magcal::ui {
@@ -62,6 +63,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
                       .arg(role == DeviceRole::Ahrs ? tr("AHRS") : tr("Reference")));
           });
   connect(session_, &DeviceSession::samplesArrived, dashboard_, &LiveDashboard::addSamples);
+  dashboard_->attachSession(session_);
 
   buildMenus();
   statusBar()->showMessage(tr("Ready. Choose devices on the left, or Tools > Calibration wizard."));
@@ -85,10 +87,13 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open calibration..."), this, &MainWindow::openCalibrationFile,
-                  QKeySequence::Open);
-  file->addAction(tr("&Save calibration..."), this, &MainWindow::saveCalibrationFile,
-                  QKeySequence::Save);
+  file->addAction(tr("&Open session..."), this, &MainWindow::openSessionFile, QKeySequence::Open);
+  file->addAction(tr("&Save session..."), this, &MainWindow::saveSessionFile, QKeySequence::Save);
+  file->addSeparator();
+  file->addAction(tr("Open &calibration..."), this, &MainWindow::openCalibrationFile,
+                  QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  file->addAction(tr("Save c&alibration..."), this, &MainWindow::saveCalibrationFile,
+                  QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -118,13 +123,120 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::openWizard() {
+  if (wizard_) {
+    wizard_->raise();
+    wizard_->activateWindow();
+    return;
+  }
   auto* wizard = new CalibrationWizard(session_, dashboard_->expectedField(), this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
+  if (current_ && !current_->raw.empty()) {
+    // Continue an opened session: its samples are collected, so the wizard starts at the fit.
+    restoreWizard(*current_, wizard->state());
+    wizard->setStartId(CalibrationWizard::Fit);
+  }
   connect(wizard, &QWizard::finished, this, [this, wizard](int) {
     if (wizard->state().fit)
       dashboard_->setCalibration(wizard->state().fit->calibration, tr("from the wizard"));
+    if (!wizard->state().raw.empty()) current_ = sessionFromWizard(wizard->state());
   });
+  wizard_ = wizard;
   wizard->show();
+}
+
+SessionFile MainWindow::collectSession() const {
+  SessionFile s;
+  if (wizard_)
+    s = sessionFromWizard(wizard_->state());
+  else if (current_)
+    s = *current_;
+  else
+    s.createdUtc = s.dateUtc = io::utcNowIso8601();
+  s.createdUtc = io::utcNowIso8601();
+  s.expected = dashboard_->expectedField();
+  QSettings settings;
+  if (s.operatorName.empty())
+    s.operatorName = settings.value(QStringLiteral("report/operator")).toString().toStdString();
+  if (s.location.empty())
+    s.location = settings.value(QStringLiteral("report/location")).toString().toStdString();
+  for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
+    SessionDevice& d = role == DeviceRole::Ahrs ? s.ahrs : s.reference;
+    if (!d.protocol.empty()) continue;
+    const DeviceChoice c = panel(role)->choice();
+    d.protocol = c.protocol.toStdString();
+    d.port = c.port.toStdString();
+    d.baud = c.baud;
+  }
+  return s;
+}
+
+void MainWindow::saveSession(const QString& path) {
+  SessionFile s = collectSession();
+  writeSessionFile(path.toStdString(), s);
+  current_ = std::move(s);
+  QSettings().setValue(QStringLiteral("files/lastSession"), path);
+  statusBar()->showMessage(
+      tr("Session saved to %1 (%2 samples, %3)")
+          .arg(path)
+          .arg(current_->raw.size())
+          .arg(current_->calibration ? tr("with calibration") : tr("no calibration yet")));
+}
+
+void MainWindow::openSession(const QString& path) {
+  SessionFile s = readSessionFile(path.toStdString());  // throws before anything changes
+  if (wizard_) wizard_->close();
+  dashboard_->clear();
+  dashboard_->setExpectedField(s.expected);
+  dashboard_->view()->setRaw(s.raw);
+  if (s.calibration)
+    dashboard_->setCalibration(s.calibration->fit.calibration,
+                               tr("session %1").arg(QFileInfo(path).fileName()));
+  for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
+    const SessionDevice& d = role == DeviceRole::Ahrs ? s.ahrs : s.reference;
+    if (!d.protocol.empty())
+      panel(role)->setChoice(
+          {QString::fromStdString(d.protocol), QString::fromStdString(d.port), d.baud});
+  }
+  current_ = std::move(s);
+  QSettings().setValue(QStringLiteral("files/lastSession"), path);
+  statusBar()->showMessage(
+      tr("Session %1: %2 samples, %3 heading samples%4. Tools > Calibration wizard continues "
+         "from the fit.")
+          .arg(QFileInfo(path).fileName())
+          .arg(current_->raw.size())
+          .arg(current_->recording.t.size())
+          .arg(current_->calibration ? tr(", calibration applied") : QString()));
+}
+
+void MainWindow::openSessionFile() {
+  QSettings settings;
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open session"), settings.value(QStringLiteral("files/lastSession")).toString(),
+      tr("MagCal sessions (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  try {
+    openSession(path);
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot open the session"),
+                          tr("Nothing was changed.\n\n%1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+void MainWindow::saveSessionFile() {
+  QSettings settings;
+  QString suggestion = settings.value(QStringLiteral("files/lastSession")).toString();
+  if (suggestion.isEmpty())
+    suggestion = QStringLiteral("magcal-session-") +
+                 QDate::currentDate().toString(QStringLiteral("yyyyMMdd")) +
+                 QStringLiteral(".json");
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save session"), suggestion,
+                                                    tr("MagCal sessions (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    saveSession(path);
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot save the session"), QString::fromStdString(e.what()));
+  }
 }
 
 void MainWindow::openCalibrationFile() {

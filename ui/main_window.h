@@ -3,12 +3,16 @@
 // centre, menus and shortcuts, status bar; window layout, devices and last files persist in
 // QSettings. The calibration wizard and report export are opened from here.
 #include <QMainWindow>
+#include <QPointer>
 #include <memory>
+#include <optional>
 
 #include "ui/device_panel.h"
+#include "ui/session_file.h"
 
 namespace magcal::ui {
 
+class CalibrationWizard;
 class DeviceSession;
 class LiveDashboard;
 
@@ -27,9 +31,21 @@ class MainWindow : public QMainWindow {
     return role == DeviceRole::Ahrs ? ahrsPanel_ : referencePanel_;
   }
   [[nodiscard]] DeviceSession* session() const { return session_; }
+  /// The wizard window while it is open (nullptr otherwise).
+  [[nodiscard]] CalibrationWizard* wizard() const { return wizard_; }
+  /// The session loaded or last saved (what a new wizard starts from).
+  [[nodiscard]] const std::optional<SessionFile>& currentSession() const { return current_; }
+
+  /// Reads and applies a session file; on a malformed file nothing changes and the InputError
+  /// (file and what is wrong) is rethrown. The GUI action shows it in a message box.
+  void openSession(const QString& path);
+  /// Saves what the open wizard (or the last one) has produced, plus the live calibration.
+  void saveSession(const QString& path);
 
  public slots:
   void openWizard();
+  void openSessionFile();
+  void saveSessionFile();
   void openCalibrationFile();
   void saveCalibrationFile();
   void showPreferences();
@@ -44,7 +60,10 @@ class MainWindow : public QMainWindow {
   bool demo_ = false;
   void restoreSettings();
   void saveSettings() const;
+  [[nodiscard]] SessionFile collectSession() const;
   LiveDashboard* dashboard_;
+  QPointer<CalibrationWizard> wizard_;
+  std::optional<SessionFile> current_;
   DevicePanel* ahrsPanel_;
   DevicePanel* referencePanel_;
   DeviceSession* session_;
