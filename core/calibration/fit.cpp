@@ -15,6 +15,7 @@
 #include "core/calibration/error_model.h"
 #include "core/calibration/fit_quality.h"
 #include "core/calibration/geometric_fit.h"
+#include "core/calibration/gyro_centre.h"
 #include "core/common/input_error.h"
 
 namespace magcal {
@@ -133,6 +134,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   // A very weak prior on the centre (two radii) only keeps planar data finite.
   base.priors.mean.head<3>() = sphere->hardIron;
   base.priors.sigma.head<3>().setConstant(2.0 * sphere->fieldStrength);
+  const GyroCentre gyro = applyGyroCentrePrior(samples, options, base.priors);
   const Observability obs = assessObservability(samples, sphere->hardIron);
   if (obs.narrow()) {
     // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
@@ -296,6 +298,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   const Trial& t = trials[chosen];
   FitResult result = summarise(samples, options, t.model, t.options, t.refined, obs);
   result.candidates = std::move(candidates);
+  if (!gyro.note.empty()) result.verdict.warnings.push_back(gyro.note);
   if (!dipNote.empty()) result.verdict.warnings.push_back(dipNote);
   return result;
 }

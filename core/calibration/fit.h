@@ -31,6 +31,10 @@ struct FitOptions {
   std::optional<double> expectedDipDeg;  ///< inclination from WMM: heading prediction, dip check
   /// Optional, one per sample: dip consistency check, and on narrow tilt the joint dip fit.
   std::vector<Eigen::Vector3d> accelerometer;
+  /// Optional, one per sample (rad/s, sensor frame) with `time` (s): hard iron from rotation
+  /// (gyro_hard_iron.h) as the centre prior, independent of coverage and shape.
+  std::vector<Eigen::Vector3d> gyroscope;
+  std::vector<double> time;
   unsigned seed = 1;                ///< cross-validation folds
   std::function<bool()> cancelled;  ///< optional, polled in long loops
   std::string unit = "uT";          ///< unit of the samples ("uT", "mG", "G", "counts", ...)

@@ -1,0 +1,34 @@
+#include "core/calibration/gyro_centre.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace magcal {
+
+GyroCentre applyGyroCentrePrior(const std::vector<Eigen::Vector3d>& samples,
+                                const FitOptions& options, fit::Priors& priors) {
+  GyroCentre g;
+  if (options.gyroscope.empty()) return g;
+  std::string why;
+  g.estimate = estimateGyroHardIron(samples, options.gyroscope, options.time, {}, &why);
+  if (!g.estimate) {
+    g.note = "gyroscope not used for the hard iron: " + why;
+    return g;
+  }
+  // The two estimates are independent (rotation vs. sphere), so the centre prior simply carries
+  // the gyroscope's estimate and 1-sigma; the fit weighs it against the ellipsoid's own.
+  const GyroHardIron& e = *g.estimate;
+  const Eigen::Vector3d sigma = e.covariance.diagonal().cwiseSqrt();
+  priors.mean.head<3>() = e.hardIron;
+  priors.sigma.head<3>() = sigma;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "hard iron prior from the gyroscope: (%.3g, %.3g, %.3g) +- (%.2g, %.2g, %.2g), "
+                "magnetometer %s the gyroscope by %.1f ms",
+                e.hardIron.x(), e.hardIron.y(), e.hardIron.z(), sigma.x(), sigma.y(), sigma.z(),
+                e.lagSeconds <= 0 ? "lags" : "leads", 1000.0 * std::abs(e.lagSeconds));
+  g.note = text;
+  return g;
+}
+
+}  // namespace magcal
