@@ -1,5 +1,9 @@
 # bench/: Google Benchmark programs, named bench_<area>, run by './magcal.sh bench'.
 file(GLOB MAGCAL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+# bench_view renders the 3-D view's VTK scene, so it exists only with the GUI.
+if(NOT TARGET magcal_ui)
+  list(FILTER MAGCAL_BENCH_SOURCES EXCLUDE REGEX "bench_view\\.cpp$")
+endif()
 foreach(source ${MAGCAL_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -13,3 +17,7 @@ foreach(source ${MAGCAL_BENCH_SOURCES})
   endif()
   target_compile_definitions(${name} PRIVATE MAGCAL_TEST_DATA_DIR="${MAGCAL_TEST_DATA_DIR}")
 endforeach()
+if(TARGET magcal_ui)
+  target_link_libraries(bench_view PRIVATE magcal_ui ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS bench_view MODULES ${VTK_LIBRARIES})
+endif()

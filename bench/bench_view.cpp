@@ -1,0 +1,138 @@
+// Speed of the 3-D view (issue 5: >= 30 fps with 100k points, new samples visible within 50 ms):
+// the exact VTK scene of PointCloudView rendered in an offscreen 900x700 window. Run it under
+// Xvfb (`xvfb-run -a -s "-screen 0 1600x1000x24" bench_view`); the figures are Mesa llvmpipe
+// (software OpenGL on the CPU), not a GPU.
+#include <benchmark/benchmark.h>
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <random>
+
+#include "core/calibration/coverage.h"
+#include "ui/point_cloud_view_scene.h"
+
+namespace {
+
+using magcal::Calibration;
+using magcal::ui::PointCloudScene;
+
+Calibration truth() {
+  Calibration c;
+  c.hardIron = Eigen::Vector3d(12.0, -7.0, 20.0);
+  c.softIron << 1.10, 0.05, -0.02, 0.05, 0.92, 0.03, -0.02, 0.03, 1.04;
+  c.fieldStrength = 50.0;
+  return c;
+}
+
+// Raw samples on the distorted sphere, in random orientations, with 0.2 uT noise.
+std::vector<Eigen::Vector3d> rawCloud(std::size_t n, unsigned seed) {
+  const Calibration c = truth();
+  const Eigen::Matrix3d inv = c.softIron.inverse();
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Eigen::Vector3d> out(n);
+  for (auto& p : out) {
+    const Eigen::Vector3d u = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    p = inv * (c.fieldStrength * u) + c.hardIron + 0.2 * Eigen::Vector3d(g(rng), g(rng), g(rng));
+  }
+  return out;
+}
+
+// A window with the scene as the wizard's Fit page shows it: 100k raw points, the ellipsoid,
+// the coverage sphere and the current sample.
+struct Fixture {
+  // vtkRenderWindow::New() gives the platform's OpenGL window (X11 here), drawn offscreen.
+  vtkSmartPointer<vtkRenderWindow> window =
+      vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+  PointCloudScene scene;
+
+  explicit Fixture(std::size_t points) {
+    window->SetOffScreenRendering(1);
+    window->SetSize(900, 700);
+    scene.attach(window);
+    const auto raw = rawCloud(points, 1);
+    scene.appendRaw(raw.data(), raw.size());
+    const Calibration c = truth();
+    scene.setCalibration(c);
+    std::array<int, 100> counts{};
+    for (const auto& r : raw)
+      counts[static_cast<std::size_t>(magcal::coverageRegion(c.apply(r)))]++;
+    counts[3] = 0;  // one red and one yellow region, so all three colours are drawn
+    counts[4] = 1;
+    scene.setCoverage(counts, c.fieldStrength, c.hardIron);
+    scene.setCurrent(raw.back());
+    frame();
+  }
+  void frame() {
+    scene.prepareFrame();
+    window->Render();
+    vtkOpenGLRenderWindow::SafeDownCast(window)
+        ->WaitForCompletion();  // llvmpipe may defer work; count a frame only when drawn
+  }
+};
+
+void reportFps(benchmark::State& state) {
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_RenderStill(benchmark::State& state) {
+  Fixture f(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) f.frame();
+  reportFps(state);
+}
+BENCHMARK(BM_RenderStill)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderOrbit(benchmark::State& state) {
+  Fixture f(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    f.scene.renderer()->GetActiveCamera()->Azimuth(2.0);
+    f.frame();
+  }
+  reportFps(state);
+}
+BENCHMARK(BM_RenderOrbit)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A batch of new samples on a 100k cloud until it is drawn: what the view's 30 Hz timer does on a
+// tick (4 samples = a 120 Hz stream). Arrival-to-visible adds up to one timer interval (33 ms).
+void BM_AppendLatency(benchmark::State& state) {
+  Fixture f(100000);
+  const auto batch = rawCloud(static_cast<std::size_t>(state.range(0)), 2);
+  for (auto _ : state) {
+    f.scene.appendRaw(batch.data(), batch.size());
+    f.scene.setCurrent(batch.back());
+    f.frame();
+  }
+  state.counters["points"] = static_cast<double>(f.scene.pointCount());
+}
+BENCHMARK(BM_AppendLatency)->Arg(4)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Where an orbiting frame's time goes: the same frame with one prop of the scene hidden.
+void BM_RenderOrbitWithout(benchmark::State& state) {
+  Fixture f(100000);
+  vtkPropCollection* props = f.scene.renderer()->GetViewProps();
+  vtkProp* hidden = vtkProp::SafeDownCast(props->GetItemAsObject(static_cast<int>(state.range(0))));
+  if (!hidden) {
+    state.SkipWithError("no such prop");
+    return;
+  }
+  hidden->VisibilityOff();
+  state.SetLabel(std::string("without prop ") + std::to_string(state.range(0)) + " " +
+                 hidden->GetClassName());
+  for (auto _ : state) {
+    f.scene.renderer()->GetActiveCamera()->Azimuth(2.0);
+    f.frame();
+  }
+  reportFps(state);
+}
+BENCHMARK(BM_RenderOrbitWithout)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,276 @@
+// VTK scene of the 3-D view (see point_cloud_view_scene.h).
+#include "ui/point_cloud_view_scene.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+
+#include "core/calibration/coverage.h"
+
+namespace magcal::ui {
+
+namespace {
+
+// A growing cloud of vertices: points and one vertex cell each, appended without rebuilding.
+struct Cloud {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkActor> actor;
+
+  Cloud(double r, double g, double b, float size) {
+    points->SetDataTypeToDouble();
+    poly->SetPoints(points);
+    poly->SetVerts(verts);
+    mapper->SetInputData(poly);
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(r, g, b);
+    actor->GetProperty()->SetPointSize(size);
+    actor->GetProperty()->SetRenderPointsAsSpheres(false);
+  }
+  void add(const Eigen::Vector3d& p) {
+    vtkIdType id = points->InsertNextPoint(p.x(), p.y(), p.z());
+    verts->InsertNextCell(1, &id);
+  }
+  void reset() {
+    points->Reset();
+    verts->Reset();
+    changed();
+  }
+  void changed() {
+    points->Modified();
+    verts->Modified();
+    poly->Modified();
+  }
+};
+
+// Colour of a coverage region by its count, as MotionCal weighs gaps: empty, one sample, enough.
+void regionColour(int count, unsigned char* rgb) {
+  if (count == 0) {
+    rgb[0] = 214, rgb[1] = 39, rgb[2] = 40;
+  } else if (count == 1) {
+    rgb[0] = 255, rgb[1] = 191, rgb[2] = 0;
+  } else {
+    rgb[0] = 44, rgb[1] = 160, rgb[2] = 44;
+  }
+}
+
+}  // namespace
+
+struct PointCloudScene::Internals {
+  vtkNew<vtkRenderer> renderer;
+  Cloud raw{0.25, 0.45, 0.85, 3.0f};
+  Cloud calibrated{0.1, 0.6, 0.2, 3.0f};
+  vtkNew<vtkSphereSource> ellipsoidSource;
+  vtkNew<vtkPolyDataMapper> ellipsoidMapper;
+  vtkNew<vtkActor> ellipsoid;
+  vtkNew<vtkSphereSource> coverageSource;
+  vtkNew<vtkPolyDataMapper> coverageMapper;
+  vtkNew<vtkActor> coverage;
+  vtkNew<vtkSphereSource> currentSource;
+  vtkNew<vtkPolyDataMapper> currentMapper;
+  vtkNew<vtkActor> current;
+  vtkNew<vtkCubeAxesActor> axes;
+  std::vector<Eigen::Vector3d> rawValues;  // kept to recompute the calibrated cloud
+  std::optional<Calibration> calibration;
+  bool cameraPlaced = false;
+  bool showCalibrated = false;  // raw cloud + ellipsoid, or calibrated cloud on its sphere
+  double placedExtent = 0;      // size of the scene when the camera was last fitted to it
+};
+
+PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
+  d_->renderer->SetBackground(0.97, 0.97, 0.98);
+  d_->renderer->SetBackground2(0.82, 0.86, 0.92);
+  d_->renderer->GradientBackgroundOn();
+
+  d_->renderer->AddActor(d_->raw.actor);
+  d_->renderer->AddActor(d_->calibrated.actor);
+  d_->calibrated.actor->SetVisibility(false);
+
+  d_->ellipsoidSource->SetRadius(1.0);
+  d_->ellipsoidSource->SetThetaResolution(48);
+  d_->ellipsoidSource->SetPhiResolution(24);
+  d_->ellipsoidMapper->SetInputConnection(d_->ellipsoidSource->GetOutputPort());
+  d_->ellipsoid->SetMapper(d_->ellipsoidMapper);
+  d_->ellipsoid->GetProperty()->SetColor(0.3, 0.5, 0.95);
+  d_->ellipsoid->GetProperty()->SetOpacity(0.18);
+  d_->ellipsoid->SetVisibility(false);
+  d_->renderer->AddActor(d_->ellipsoid);
+
+  // Coverage sphere: fine enough that every one of the 100 regions gets several cells.
+  d_->coverageSource->SetRadius(1.0);
+  d_->coverageSource->SetThetaResolution(90);
+  d_->coverageSource->SetPhiResolution(45);
+  d_->coverageSource->Update();
+  d_->coverageMapper->SetInputData(d_->coverageSource->GetOutput());
+  d_->coverage->SetMapper(d_->coverageMapper);
+  d_->coverage->GetProperty()->SetOpacity(0.35);
+  d_->coverage->SetVisibility(false);
+  d_->renderer->AddActor(d_->coverage);
+
+  d_->currentSource->SetRadius(1.0);
+  d_->currentMapper->SetInputConnection(d_->currentSource->GetOutputPort());
+  d_->current->SetMapper(d_->currentMapper);
+  d_->current->GetProperty()->SetColor(0.9, 0.1, 0.1);
+  d_->current->SetVisibility(false);
+  d_->renderer->AddActor(d_->current);
+
+  d_->axes->SetCamera(d_->renderer->GetActiveCamera());
+  d_->axes->SetFlyModeToStaticTriad();
+  d_->axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+  d_->axes->DrawXGridlinesOn();
+  d_->axes->DrawYGridlinesOn();
+  d_->axes->DrawZGridlinesOn();
+  for (int i = 0; i < 3; ++i) {
+    d_->axes->GetTitleTextProperty(i)->SetColor(0.1, 0.1, 0.1);
+    d_->axes->GetLabelTextProperty(i)->SetColor(0.2, 0.2, 0.2);
+  }
+  d_->axes->GetXAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
+  d_->axes->GetYAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
+  d_->axes->GetZAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
+  d_->renderer->AddActor(d_->axes);
+  setUnit("uT");
+}
+
+PointCloudScene::~PointCloudScene() = default;
+
+void PointCloudScene::attach(vtkRenderWindow* window) { window->AddRenderer(d_->renderer); }
+
+vtkRenderer* PointCloudScene::renderer() const { return d_->renderer; }
+
+void PointCloudScene::appendRaw(const Eigen::Vector3d* raw, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    d_->rawValues.push_back(raw[i]);
+    d_->raw.add(raw[i]);
+    if (d_->calibration) d_->calibrated.add(d_->calibration->apply(raw[i]));
+  }
+}
+
+void PointCloudScene::clear() {
+  d_->rawValues.clear();
+  d_->raw.reset();
+  d_->calibrated.reset();
+  d_->cameraPlaced = false;
+}
+
+void PointCloudScene::setCalibration(const std::optional<Calibration>& calibration) {
+  d_->calibration = calibration;
+  d_->calibrated.reset();
+  d_->ellipsoid->SetVisibility(calibration.has_value() && !d_->showCalibrated);
+  d_->calibrated.actor->SetVisibility(calibration.has_value() && d_->showCalibrated);
+  if (calibration) {
+    for (const auto& r : d_->rawValues) d_->calibrated.add(calibration->apply(r));
+    // raw = b + W^-1 R u maps the unit sphere u onto the ellipsoid the samples lie on.
+    Eigen::Matrix3d shape = calibration->softIron.inverse() * calibration->fieldStrength;
+    vtkNew<vtkMatrix4x4> m;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) m->SetElement(i, j, shape(i, j));
+      m->SetElement(i, 3, calibration->hardIron(i));
+    }
+    d_->ellipsoid->SetUserMatrix(m);
+  }
+  d_->calibrated.changed();
+}
+
+void PointCloudScene::setCoverage(const std::array<int, 100>& regionCounts, double radius,
+                                  const Eigen::Vector3d& centre) {
+  vtkPolyData* sphere = d_->coverageSource->GetOutput();
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(sphere->GetNumberOfCells());
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c) {
+    double bounds[6];
+    sphere->GetCellBounds(c, bounds);
+    Eigen::Vector3d middle((bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+                           (bounds[4] + bounds[5]) / 2);
+    unsigned char rgb[3];
+    regionColour(regionCounts[static_cast<std::size_t>(coverageRegion(middle))], rgb);
+    colours->SetTypedTuple(c, rgb);
+  }
+  sphere->GetCellData()->SetScalars(colours);
+  d_->coverageMapper->SetScalarModeToUseCellData();
+  d_->coverage->SetScale(radius);
+  d_->coverage->SetPosition(centre.x(), centre.y(), centre.z());
+  d_->coverage->SetVisibility(true);
+  sphere->Modified();
+}
+
+void PointCloudScene::setCurrent(const std::optional<Eigen::Vector3d>& raw) {
+  d_->current->SetVisibility(raw.has_value());
+  if (raw) {
+    Eigen::Vector3d p = *raw;
+    if (d_->calibration && d_->calibrated.actor->GetVisibility() && !d_->raw.actor->GetVisibility())
+      p = d_->calibration->apply(p);
+    d_->current->SetPosition(p.x(), p.y(), p.z());
+  }
+}
+
+void PointCloudScene::setUnit(const std::string& unit) {
+  d_->axes->SetXTitle(("X (" + unit + ")").c_str());
+  d_->axes->SetYTitle(("Y (" + unit + ")").c_str());
+  d_->axes->SetZTitle(("Z (" + unit + ")").c_str());
+}
+
+void PointCloudScene::setWireframe(bool wireframe) {
+  if (wireframe) {
+    d_->ellipsoid->GetProperty()->SetRepresentationToWireframe();
+    d_->ellipsoid->GetProperty()->SetOpacity(0.5);
+  } else {
+    d_->ellipsoid->GetProperty()->SetRepresentationToSurface();
+    d_->ellipsoid->GetProperty()->SetOpacity(0.18);
+  }
+}
+
+void PointCloudScene::setShowCalibrated(bool show) {
+  d_->showCalibrated = show;
+  d_->raw.actor->SetVisibility(!show);
+  d_->ellipsoid->SetVisibility(!show && d_->calibration.has_value());
+  d_->calibrated.actor->SetVisibility(show && d_->calibration.has_value());
+  d_->cameraPlaced = false;
+}
+
+void PointCloudScene::resetCamera() { d_->cameraPlaced = false; }
+
+std::size_t PointCloudScene::pointCount() const { return d_->rawValues.size(); }
+
+void PointCloudScene::prepareFrame() {
+  d_->raw.changed();
+  d_->calibrated.changed();
+  // Axes span what is shown: the cloud and the spheres, so units and scale are always readable.
+  double bounds[6];
+  d_->renderer->ComputeVisiblePropBounds(bounds);
+  if (bounds[0] <= bounds[1]) d_->axes->SetBounds(bounds);
+  // Refit the camera while the cloud is still growing much, then leave the user's view alone.
+  const double extent =
+      std::max({bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]});
+  if (d_->cameraPlaced && extent > 1.5 * d_->placedExtent) d_->cameraPlaced = false;
+  if (!d_->cameraPlaced &&
+      (d_->raw.points->GetNumberOfPoints() > 20 || d_->coverage->GetVisibility())) {
+    d_->renderer->ResetCamera();
+    d_->renderer->GetActiveCamera()->Elevation(20);
+    d_->renderer->GetActiveCamera()->Azimuth(30);
+    d_->renderer->ResetCamera();
+    d_->cameraPlaced = true;
+    d_->placedExtent = extent;
+  }
+  d_->current->SetScale(std::max(1e-3, 0.02 * (bounds[1] - bounds[0])));
+}
+
+}  // namespace magcal::ui
