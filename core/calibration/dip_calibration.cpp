@@ -1,6 +1,8 @@
 #include "core/calibration/dip_calibration.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -10,7 +12,34 @@
 namespace magcal {
 namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+// De-clustering for the dip fit: only regions holding more than `factor` times the median count
+// of the occupied regions (a unit resting in one pose) share that count's weight. A cap of
+// directions fills its few edge regions partly, so the fit's 2x rule would down-weight evenly
+// spread samples there and throw information away (tilt30 N=650: 0.206 vs 0.178 deg).
+std::vector<double> restWeights(const std::vector<Eigen::Vector3d>& samples,
+                                const Eigen::Vector3d& centre, double factor) {
+  const std::vector<int> region = regionsOf(samples, centre);
+  std::array<int, 100> counts{};
+  for (int r : region) ++counts[static_cast<std::size_t>(r)];
+  std::vector<int> occupied;
+  for (int c : counts)
+    if (c > 0) occupied.push_back(c);
+  std::nth_element(occupied.begin(), occupied.begin() + occupied.size() / 2, occupied.end());
+  const double cap = factor * occupied[occupied.size() / 2];
+  std::vector<double> w(samples.size(), 1.0);
+  bool any = false;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const int c = counts[static_cast<std::size_t>(region[i])];
+    if (c > cap) {
+      w[i] = cap / c;
+      any = true;
+    }
+  }
+  if (!any) w.clear();
+  return w;
 }
+}  // namespace
 
 std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& samples,
                                           const FitOptions& options,
@@ -20,7 +49,8 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
   fit::DipFitOptions o;
   // Only real priors (plausible shape, weak centre, WMM strength): no anchor from the same data.
   o.priors = fullOptions.reportedPriors.value_or(fullOptions.priors);
-  o.weights = fullOptions.weights;
+  const std::vector<double> weights = restWeights(samples, fullFit.theta.head<3>(), 4.0);
+  o.weights = weights.empty() ? nullptr : &weights;
   o.robust = options.robust;
   o.cancelled = options.cancelled;
   fit::DipFitted dip;

@@ -15,7 +15,10 @@ namespace {
 constexpr int P = 13;
 using Vec = Eigen::Matrix<double, P, 1>;
 using Mat = Eigen::Matrix<double, P, P>;
-constexpr double kCauchy = 2.385;
+// Cauchy constants: the robust option as geometric_fit (95 % efficiency); otherwise a mild one
+// (about 98 %) that still discounts samples taken while the unit was jerked, whose tilt error
+// does not show in |a|.
+constexpr double kCauchyRobust = 2.385, kCauchyMild = 4.0;
 
 struct State {
   Theta theta = Theta::Zero();  // theta(3) holds H during the fit
@@ -32,14 +35,14 @@ struct Prepared {
 struct Noise {
   double v2 = 1.0, h2 = 1.0;  // residual variances
   double h = 0.0, d = 0.0;    // H and d that scale the accelerometer part (fixed per round)
-  bool robust = false;
+  double cauchy = kCauchyMild;
 };
 
 struct Normal {
   Mat h = Mat::Zero();
   Vec g = Vec::Zero();
   double cost = 0.0;
-  double sv = 0.0, sh = 0.0, wsum = 0.0, ssRadial = 0.0;
+  double ssRadial = 0.0;
   std::size_t downweighted = 0;
 };
 
@@ -67,20 +70,18 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& acc) {
   return p;
 }
 
-inline void addRow(Normal& ne, const Vec& j, double r, double var, double sw, const Noise& nz) {
-  double w = 1.0, rho = 0.5 * r * r / var;
-  if (nz.robust) {
-    const double c2 = kCauchy * kCauchy * var, t2 = r * r / c2;
-    w = 1.0 / (1.0 + t2);
-    rho = 0.5 * c2 * std::log1p(t2) / var;
-  }
-  ne.cost += sw * rho;
+// Adds one residual; returns its robust weight.
+inline double addRow(Normal& ne, const Vec& j, double r, double var, double sw, const Noise& nz) {
+  const double c2 = nz.cauchy * nz.cauchy * var, t2 = r * r / c2;
+  const double w = 1.0 / (1.0 + t2);
+  ne.cost += sw * 0.5 * c2 * std::log1p(t2) / var;
   const double ws = sw * w / var;
   for (int a = 0; a < P; ++a) {
     const double wa = ws * j(a);
     for (int b = 0; b <= a; ++b) ne.h(a, b) += wa * j(b);
   }
   ne.g.noalias() += (ws * r) * j;
+  return w;
 }
 
 Normal accumulate(const std::vector<Eigen::Vector3d>& samples, const Prepared& prep, const State& s,
@@ -114,28 +115,62 @@ Normal accumulate(const std::vector<Eigen::Vector3d>& samples, const Prepared& p
       j.head<3>() = -(w * pq);                         // W symmetric
       j(3) = 0;
       j.segment<5>(4) = du.transpose() * pq;
-      j.segment<3>(9) = p.cross(c);  // p^T d(exp([dr]x) c) / d dr = (p x c)^T
+      j.segment<3>(9) = c.cross(p);  // p . (dr x c) = dr . (c x p)
       j(12) = 0;
     };
     Vec jv, jh;
     row(n, jv);
     jv(12) = -1.0;
-    const double nzw = nz.robust ? 1.0 / (1.0 + rv * rv / (kCauchy * kCauchy * varV)) : 1.0;
-    addRow(ne, jv, rv, varV, sw, nz);
-    ne.sv += sw * (rv * rv - nz.h * nz.h * prep.kappa[i]);
-    ne.wsum += sw;
+    const double wv = addRow(ne, jv, rv, varV, sw, nz) * nz.v2 / varV;
     if (hl > 1e-9 * (hLen + std::abs(s.d))) {
       row(ch / hl, jh);
       jh(3) = -1.0;
       addRow(ne, jh, rh, varH, sw, nz);
-      ne.sh += sw * (rh * rh - nz.d * nz.d * prep.kappa[i]);
     }
     const double rr = c.norm() - std::hypot(hLen, s.d);
     ne.ssRadial += rr * rr;
-    if (sw * nzw < 0.5 * sw || varV > 4.0 * nz.v2) ++ne.downweighted;
+    if (wv < 0.5) ++ne.downweighted;
   }
   ne.h = ne.h.selfadjointView<Eigen::Lower>();
   return ne;
+}
+
+// Residual noise of r_v and r_h: RMS of the residuals within 3 MAD-sigma (corrected for that
+// truncation), so jerked samples do not inflate it and clean data give an unbiased figure.
+void estimateNoise(const std::vector<Eigen::Vector3d>& samples, const Prepared& prep,
+                   const State& s, Noise& nz) {
+  std::vector<double> rv, rh;
+  rv.reserve(samples.size());
+  rh.reserve(samples.size());
+  const Eigen::Matrix3d qw = s.q * softIronOf(s.theta, Shape::Full);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector3d& n = prep.n[i];
+    if (n.isZero(0.0)) continue;
+    const Eigen::Vector3d c = qw * (samples[i] - s.theta.head<3>());
+    const double v = n.dot(c);
+    rv.push_back(v - s.d);
+    rh.push_back((c - v * n).norm() - s.theta(3));
+  }
+  const double floor = 1e-12 * s.theta(3) * s.theta(3);
+  auto variance = [floor](std::vector<double>& r) {
+    std::vector<double> a(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i) a[i] = std::abs(r[i]);
+    auto mid = a.begin() + static_cast<long>(a.size() / 2);
+    std::nth_element(a.begin(), mid, a.end());
+    const double limit = 3.0 * 1.4826 * *mid;
+    double ss = 0, k = 0;
+    for (double x : r)
+      if (std::abs(x) <= limit) {
+        ss += x * x;
+        ++k;
+      }
+    // E[r^2 | |r| < 3 sigma] = 0.97334 sigma^2 for Gaussian residuals; dof about P/2 each.
+    return std::max(ss / std::max(1.0, k - 0.5 * P) / 0.97334, floor);
+  };
+  nz.v2 = variance(rv);
+  nz.h2 = variance(rh);
+  nz.h = s.theta(3);
+  nz.d = s.d;
 }
 
 // Priors: b and shape as geometric_fit, R on sqrt(H^2 + d^2), the rotation about zero.
@@ -218,24 +253,16 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
   }
 
   Noise nz;
-  nz.h = s.theta(3);
-  nz.d = s.d;
-  {
-    // Initial noise level from the start's residuals (it is re-estimated after each round).
-    Normal first = accumulate(samples, prep, s, nz, o);
-    const double n = std::max(1.0, first.wsum);
-    nz.v2 = std::max(first.sv / n, 1e-12 * s.theta(3) * s.theta(3));
-    nz.h2 = std::max(first.sh / n, 1e-12 * s.theta(3) * s.theta(3));
-  }
+  nz.cauchy = o.robust ? kCauchyRobust : kCauchyMild;
+  estimateNoise(samples, prep, s, nz);  // re-estimated after each round
 
   DipFitted out;
   out.gravity = prep.gravity;
-  const int rounds = o.robust ? 4 : 3;
+  const int rounds = 3;
   int iterations = 0;
   std::string termination = "iteration limit";
   Normal current;
   for (int round = 0; round < rounds; ++round) {
-    nz.robust = o.robust && round > 0;
     Eigen::Vector3d rvec = logOf(s.q);
     current = accumulate(samples, prep, s, nz, o);
     addPriors(current, s, rvec, o);
@@ -276,12 +303,7 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
         }
       }
     }
-    // Noise re-estimated from this round's residuals (dof: about half the parameters each).
-    const double n = std::max(1.0, current.wsum - 0.5 * P);
-    nz.v2 = std::max(current.sv / n, 1e-12 * s.theta(3) * s.theta(3));
-    nz.h2 = std::max(current.sh / n, 1e-12 * s.theta(3) * s.theta(3));
-    nz.h = s.theta(3);
-    nz.d = s.d;
+    estimateNoise(samples, prep, s, nz);
   }
   // Information at the final point with the final noise levels.
   const Eigen::Vector3d rvec = logOf(s.q);

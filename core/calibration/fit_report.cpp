@@ -49,6 +49,15 @@ std::string FitResult::report() const {
     << " %, fit error " << coverage.fitErrorPercent << " %\n";
   s.precision(3);
   s << "Predicted heading error (1 sigma): " << predictedHeadingErrorDeg << " deg\n";
+  if (const auto& a = accelerometerAlignment; a.used) {
+    s.precision(2);
+    s << "Accelerometer (joint dip fit): dip " << a.dipDeg << " +- " << a.dipSigmaDeg
+      << " deg; magnetometer-to-accelerometer rotation (" << a.rotationDeg.x() << ", "
+      << a.rotationDeg.y() << ", " << a.rotationDeg.z() << ") +- (" << a.rotationSigmaDeg.x()
+      << ", " << a.rotationSigmaDeg.y() << ", " << a.rotationSigmaDeg.z()
+      << ") deg, reported only (the applied W is symmetric)\n";
+    s.precision(3);
+  }
   s << "Verdict: " << (verdict.pass ? "PASS" : "FAIL") << "\n";
   for (const auto& r : verdict.reasons) s << "  reason: " << r << "\n";
   for (const auto& w : verdict.warnings) s << "  warning: " << w << "\n";

@@ -3,8 +3,10 @@
 // calibration-facts.md, limited tilt, gross outliers with the robust fit, any input unit.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "core/calibration/fit.h"
 #include "core/common/input_error.h"
@@ -19,16 +21,26 @@ struct SeedStats {
   int beyond3Sigma = 0;
   int checks = 0;
   double predictedRms = 0;
+  int dipFits = 0;
 };
 
-SeedStats runSeeds(sim::ScenarioOptions so, FitOptions fo, int seeds, bool withFieldPrior = false) {
+// accelSign: 0 no accelerometer, +1 specific force as simulated (z up), -1 its negative.
+SeedStats runSeeds(sim::ScenarioOptions so, FitOptions fo, int seeds, bool withFieldPrior = false,
+                   int accelSign = 0) {
   SeedStats s;
   double hs = 0, zs = 0, ps = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     so.seed = static_cast<unsigned>(seed);
     const auto data = sim::simulate(so);
     if (withFieldPrior) fo.expectedFieldStrength = so.fieldStrength * so.unitsPerMicrotesla;
+    fo.accelerometer.clear();
+    for (const auto& a : data.accelerometer)
+      if (accelSign != 0) fo.accelerometer.push_back(accelSign * a);
     const FitResult r = fitCalibration(data.mag, fo);
+    if (accelSign != 0 && so.scenario == sim::Scenario::Tilt30) {
+      EXPECT_TRUE(r.accelerometerAlignment.used) << r.report();
+      ++s.dipFits;
+    }
     const double h =
         sim::headingErrorRmsDeg(r.calibration, data.model, so.fieldStrength, so.dipDeg);
     hs += h * h;
@@ -66,9 +78,13 @@ TEST(FitSimulated, FullSphereFullFitRecoversHardIronAndHeadingNearNoiseBound) {
 TEST(FitSimulated, AutoOnFullSphereIsAsGoodAsFull) {
   sim::ScenarioOptions so;
   const SeedStats s = runSeeds(so, FitOptions{}, 20);
-  std::printf("tumble auto: heading %.4f deg RMS, hard-iron z RMS %.2f\n", s.headingRms, s.zRms);
+  const SeedStats acc = runSeeds(so, FitOptions{}, 20, false, 1);
+  std::printf("tumble auto: heading %.4f deg RMS (%.4f with accelerometer), hard-iron z RMS %.2f\n",
+              s.headingRms, acc.headingRms, s.zRms);
   EXPECT_LT(s.headingRms, 1.2 * 0.096);
   EXPECT_LE(s.beyond3Sigma, 1);
+  // Full coverage needs no dip constraint: accelerometer data must not make it worse.
+  EXPECT_LE(acc.headingRms, 1.001 * s.headingRms);
 }
 
 // calibration-facts.md: full (9) at tilt <= 30 deg, N = 1000: 0.25 deg (0.31 at N = 650).
@@ -96,6 +112,123 @@ TEST(FitSimulated, LimitedTiltStaysNearTheNoiseBound) {
   // covariance does not carry that bias, so hard-iron errors are about 2.9 times the reported
   // sigma. Guard that it does not get worse.
   EXPECT_LT(plain.zRms, 3.0);
+}
+
+// With the accelerometer the joint dip fit (dip_fit.h) replaces the anchored narrow-tilt fit.
+// The goal is 0.16 deg; this fit reaches about 0.18 (20 seeds) and its own covariance,
+// which the z test below shows to be honest, predicts about 0.21: the 0.16 would need still
+// more information than the dip gives (it leaves the azimuth of each sample free).
+TEST(FitSimulated, LimitedTiltWithAccelerometerDipBeatsMagnetometerOnly) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+  const SeedStats dip = runSeeds(so, FitOptions{}, 20, false, 1);
+  const SeedStats flipped = runSeeds(so, FitOptions{}, 20, false, -1);  // z-down convention
+  std::printf(
+      "tilt30 N=650: with accelerometer dip %.4f deg RMS (goal 0.16, predicted %.4f), without "
+      "%.4f; hard-iron z RMS %.2f, %d of %d beyond 3 sigma; flipped accelerometer %.4f\n",
+      dip.headingRms, dip.predictedRms, plain.headingRms, dip.zRms, dip.beyond3Sigma, dip.checks,
+      flipped.headingRms);
+  EXPECT_EQ(dip.dipFits, 20);
+  EXPECT_LT(dip.headingRms, 0.20);
+  EXPECT_LT(dip.headingRms, 0.75 * plain.headingRms);
+  // The hard-iron uncertainty is honest now: errors within 3 sigma, z RMS near 1.
+  EXPECT_LE(dip.beyond3Sigma, 2);
+  EXPECT_GT(dip.zRms, 0.7);
+  EXPECT_LT(dip.zRms, 1.3);
+  EXPECT_NEAR(dip.predictedRms, dip.headingRms, 0.35 * dip.headingRms);
+  // d is free, so the accelerometer's sign convention does not matter.
+  EXPECT_NEAR(flipped.headingRms, dip.headingRms, 1e-6);
+}
+
+TEST(FitSimulated, LimitedTiltDipFitReportsAlignmentAndSurvivesDynamicAcceleration) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  double clean = 0, shaken = 0;
+  int downweighted = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    so.seed = static_cast<unsigned>(seed);
+    const auto data = sim::simulate(so);
+    FitOptions fo;
+    fo.accelerometer = data.accelerometer;
+    const FitResult a = fitCalibration(data.mag, fo);
+    ASSERT_TRUE(a.accelerometerAlignment.used);
+    EXPECT_NEAR(a.accelerometerAlignment.dipDeg, so.dipDeg,
+                4 * a.accelerometerAlignment.dipSigmaDeg);
+    // Q against the truth's rotation part C^-1 S^-1 (S the symmetric correction).
+    const Eigen::AngleAxisd q(data.model.distortion().inverse() * data.truth.softIron.inverse());
+    const Eigen::Vector3d rTrue = q.angle() * q.axis() * 180.0 / 3.14159265358979;
+    const Eigen::Vector3d dr = a.accelerometerAlignment.rotationDeg - rTrue;
+    for (int k = 0; k < 2; ++k)  // about the horizontal axes; the vertical one is weak on a cap
+      EXPECT_LT(std::abs(dr(k)), 4 * a.accelerometerAlignment.rotationSigmaDeg(k) + 0.05) << k;
+    EXPECT_NE(a.report().find("joint dip fit"), std::string::npos);
+    // 10 % of the samples taken while the unit is jerked (2 m/s^2 in a random direction).
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (std::size_t i = 0; i < fo.accelerometer.size(); i += 10)
+      fo.accelerometer[i] += 2.0 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    const FitResult b = fitCalibration(data.mag, fo);
+    downweighted += static_cast<int>(b.accelerometerAlignment.downweighted);
+    const double ha = sim::headingErrorRmsDeg(a.calibration, data.model, 50, 60);
+    const double hb = sim::headingErrorRmsDeg(b.calibration, data.model, 50, 60);
+    clean += ha * ha;
+    shaken += hb * hb;
+  }
+  clean = std::sqrt(clean / 10);
+  shaken = std::sqrt(shaken / 10);
+  std::printf(
+      "tilt30 dip fit: clean %.4f deg, 10 %% jerked accelerometer samples %.4f deg (%d "
+      "down-weighted)\n",
+      clean, shaken, downweighted);
+  EXPECT_LT(shaken, 1.15 * clean);
+  EXPECT_GT(downweighted, 10 * 52);  // of the 10 x 65 jerked samples
+}
+
+TEST(FitSimulated, DISABLED_LimitedTiltDipPerSeed) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 1000;
+  for (int seed = 1; seed <= 8; ++seed) {
+    so.seed = static_cast<unsigned>(seed);
+    const auto data = sim::simulate(so);
+    FitOptions fo;
+    fo.accelerometer = data.accelerometer;
+    const FitResult r = fitCalibration(data.mag, fo);
+    const Eigen::Matrix3d cinv = data.model.distortion().inverse();
+    const Eigen::Matrix3d qTrue = cinv * data.truth.softIron.inverse();
+    const Eigen::AngleAxisd aa(qTrue);
+    const Eigen::Vector3d rTrue = aa.angle() * aa.axis() * 57.29578;
+    const Eigen::Vector3d e = r.calibration.hardIron - data.truth.hardIron;
+    const Eigen::Vector3d z = e.cwiseQuotient(r.uncertainty.hardIron);
+    std::printf(
+        "seed %d: heading %.3f pred %.3f, b err (%.2f %.2f %.2f) z (%.1f %.1f %.1f), R %.3f, "
+        "Q (%.2f %.2f %.2f) true (%.2f %.2f %.2f), dip %.2f, it %d %s\n",
+        seed, sim::headingErrorRmsDeg(r.calibration, data.model, 50, 60),
+        r.predictedHeadingErrorDeg, e.x(), e.y(), e.z(), z.x(), z.y(), z.z(),
+        r.calibration.fieldStrength, r.accelerometerAlignment.rotationDeg.x(),
+        r.accelerometerAlignment.rotationDeg.y(), r.accelerometerAlignment.rotationDeg.z(),
+        rTrue.x(), rTrue.y(), rTrue.z(), r.accelerometerAlignment.dipDeg, r.iterations,
+        r.terminationReason.c_str());
+  }
+}
+
+TEST(FitSimulated, DISABLED_LimitedTiltDipDiagnostics) {
+  for (std::size_t n : {650u, 1000u}) {
+    sim::ScenarioOptions so;
+    so.scenario = sim::Scenario::Tilt30;
+    so.samples = n;
+    const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+    const SeedStats dip = runSeeds(so, FitOptions{}, 20, false, 1);
+    const SeedStats flipped = runSeeds(so, FitOptions{}, 20, false, -1);
+    const SeedStats wmm = runSeeds(so, FitOptions{}, 20, true, 1);
+    std::printf(
+        "tilt30 N=%zu: without accel %.4f (z %.2f), dip %.4f (z %.2f, %d beyond 3 sigma, "
+        "predicted %.4f), flipped accel %.4f, dip + WMM %.4f (z %.2f)\n",
+        n, plain.headingRms, plain.zRms, dip.headingRms, dip.zRms, dip.beyond3Sigma,
+        dip.predictedRms, flipped.headingRms, wmm.headingRms, wmm.zRms);
+  }
 }
 
 TEST(FitSimulated, LimitedTiltWarnsAndDoesNotRunAway) {
