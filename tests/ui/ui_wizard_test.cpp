@@ -3,9 +3,12 @@
 // calibration the wizard computed. Screenshots of every page go to the test output folder; the
 // longest event-loop stall during the fit and during training must stay under 50 ms.
 #include <QElapsedTimer>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "core/evaluation/method_choice.h"
+#include "core/heading/angles.h"
 #include "device/codecs/mahrs.h"
 #include "device/simulator/flash_store.h"
 #include "ui/device_session.h"
@@ -30,18 +33,31 @@ class WizardTest : public QObject {
     CalibrationWizard wizard(&session, expected);
     auto& st = wizard.state();
     st.settings.collectTarget = 200;
-    // Walking with 90 deg turns, as in the paper: 12 s legs, so 60 s visit all four headings and
-    // the held-out blocks are not all at a heading the network never saw.
+    // Turntable steps of 30 deg every 5 s: 60 s visit all twelve bins of Table 1, and the
+    // default 1 s split blocks put validation and test blocks on (almost) every step.
     st.settings.headingSeconds = 60;
-    st.settings.headingMotion = magcal::sim::Scenario::Walk;
-    st.settings.headingBinsRequired = 10;
-    st.settings.splitBlockS = 4;
+    st.settings.headingMotion = magcal::sim::Scenario::Turntable;
+    st.settings.headingBinsRequired = 12;
     st.settings.maxEpochs = 80;
     wizard.show();
     QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+    // MAGCAL_SCREENSHOT_SIZES=1 adds each page at 1280x800 and at the minimum size (layout
+    // checks by eye; off by default to keep the run short).
+    const bool sizes = qEnvironmentVariableIsSet("MAGCAL_SCREENSHOT_SIZES");
     auto shot = [&](const char* name) {
       QTest::qWait(400);  // let charts and the 3-D view draw their latest data
       magcal::test::saveScreenshot(&wizard, QString::fromLatin1(name));
+      if (!sizes) return;
+      const QSize normal = wizard.size();
+      for (const QSize& size : {QSize(1280, 800), wizard.minimumSizeHint()}) {
+        wizard.resize(size);
+        QTest::qWait(300);
+        magcal::test::saveScreenshot(&wizard, QStringLiteral("%1_%2x%3")
+                                                  .arg(QString::fromLatin1(name))
+                                                  .arg(wizard.width())
+                                                  .arg(wizard.height()));
+      }
+      wizard.resize(normal);
     };
 
     // 1. Connect: refuses without data, then the simulated devices.
@@ -93,6 +109,14 @@ class WizardTest : public QObject {
     QVERIFY(st.headingData.has_value());
     qInfo("heading data: %zu AHRS samples, offset %.1f ms", st.headingData->t.size(),
           st.headingData->alignment.offsetS * 1e3);
+    // The recording itself covers every 30 deg bin of reference heading with a held heading.
+    std::array<int, 12> recorded{};
+    for (double h : st.recording.refHeadingDeg)
+      ++recorded[std::size_t(std::lround(magcal::heading::wrap360(h) / 30.0)) % 12];
+    for (int b = 0; b < 12; ++b)
+      QVERIFY2(recorded[std::size_t(b)] >= 150,
+               qPrintable(
+                   QStringLiteral("bin %1: %2 samples").arg(30 * b).arg(recorded[std::size_t(b)])));
     shot("wizard_4_heading_data");
     wizard.next();
 
@@ -113,11 +137,45 @@ class WizardTest : public QObject {
     shot("wizard_5_train");
     wizard.next();
 
-    // 6. Validate on held-out blocks.
+    // 6. Validate: chosen on the validation blocks, judged on the disjoint test blocks.
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::Validate));
     QTest::qWait(200);
     qInfo("%s", magcal::evaluation::formatComparison(*st.comparison).c_str());
+    qInfo("%s",
+          magcal::evaluation::formatBinTable(*st.comparison, {"network", "deviation_table", "none"})
+              .c_str());
+    QVERIFY(st.choice.has_value());
+    qInfo("chosen %s: %s", st.choice->method.c_str(), st.choice->why.c_str());
+    QCOMPARE(st.chosenMethod.toStdString(), st.choice->method);
+    for (const auto& i : st.split.test)  // selection and judgement on disjoint samples
+      QVERIFY(!std::binary_search(st.split.validation.begin(), st.split.validation.end(), i));
+    // Whatever was chosen must not be worse than no correction on the held-out test blocks.
+    const double chosenRms = st.comparison->of(st.choice->method).blocks.rmsDeg;
+    const double noneRms = st.comparison->of("none").blocks.rmsDeg;
+    QVERIFY2(chosenRms <= noneRms, qPrintable(QStringLiteral("%1 %2 deg vs none %3 deg")
+                                                  .arg(QString::fromStdString(st.choice->method))
+                                                  .arg(chosenRms)
+                                                  .arg(noneRms)));
     QVERIFY2(st.validationPassed, "held-out heading error outside the limits");
+    // Table 1 by bin: a row for every 30 deg bin, N matching the test blocks, empty ones marked.
+    auto* validate = qobject_cast<ValidatePage*>(wizard.currentPage());
+    QVERIFY(validate);
+    const QTableWidget* bins = validate->binTable();
+    QCOMPARE(bins->rowCount(), 12);
+    int filled = 0;
+    for (int b = 0; b < 12; ++b) {
+      QCOMPARE(bins->item(b, 0)->text(), QString::number(30 * b));
+      const std::size_t n = st.comparison->of("none").bins[std::size_t(b)].count;
+      QCOMPARE(bins->item(b, 1)->text(), QString::number(n));
+      if (n == 0) {
+        QVERIFY(bins->item(b, 2)->text().contains(QStringLiteral("no held-out data")));
+      } else {
+        ++filled;
+        QVERIFY(!bins->item(b, 2 + 3 * 2 + 1)->text().isEmpty());  // none's RMS
+      }
+    }
+    qInfo("Table 1: %d of 12 bins have held-out test blocks", filled);
+    QVERIFY2(filled >= 10, qPrintable(QString::number(filled)));
     shot("wizard_6_validate");
     wizard.next();
 

@@ -41,17 +41,18 @@ FitPage::FitPage(WizardState& state)
       {tr("model"), tr("held-out RMS (uT)"), tr("train RMS (uT)"), tr("chosen")});
   models_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   models_->verticalHeader()->hide();
-  models_->setMaximumHeight(140);
+  models_->verticalHeader()->setDefaultSectionSize(24);
   verdict_->setWordWrap(true);
   verdict_->setTextFormat(Qt::RichText);
   busy_->setRange(0, 0);
-  view_->setMinimumSize(420, 330);
-  residuals_->setMinimumHeight(170);
+  // The 3-D view gets the whole left column: its axis labels keep a fixed screen size, so a
+  // short view crowds them into each other.
+  view_->setMinimumSize(420, 420);
+  residuals_->setMinimumHeight(190);
 
   auto* left = new QVBoxLayout;
-  left->addWidget(view_, 3);
+  left->addWidget(view_, 1);
   left->addWidget(showCalibrated_);
-  left->addWidget(residuals_, 2);
   auto* right = new QVBoxLayout;
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(busy_, 1);
@@ -60,7 +61,8 @@ FitPage::FitPage(WizardState& state)
   right->addLayout(buttons);
   right->addWidget(verdict_);
   right->addWidget(models_);
-  right->addWidget(report_, 1);
+  right->addWidget(residuals_, 2);
+  right->addWidget(report_, 3);
   right->addWidget(override_);
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 1);
@@ -140,6 +142,7 @@ void FitPage::finished() {
     res.push_back(QPointF(i, r.calibration.apply(s_.raw[i]).norm() - r.calibration.fieldStrength));
   residuals_->setPoints(0, res);
   models_->setRowCount(static_cast<int>(r.candidates.size()));
+  models_->setFixedHeight(models_->horizontalHeader()->height() + 24 * models_->rowCount() + 4);
   for (int i = 0; i < models_->rowCount(); ++i) {
     const auto& c = r.candidates[static_cast<std::size_t>(i)];
     models_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(toString(c.model))));

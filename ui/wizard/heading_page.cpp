@@ -32,9 +32,10 @@ HeadingDataPage::HeadingDataPage(WizardState& state)
   setTitle(tr("4. Heading data"));
   setSubTitle(
       tr("Record the AHRS and the reference together while the unit turns through every "
-         "heading: walk with 90 deg turns, or step a turntable."));
-  motion_->addItem(tr("Walk with turns"), static_cast<int>(sim::Scenario::Walk));
+         "heading: step a turntable through 30 deg steps, or walk with 90 deg turns (then turn "
+         "through the headings between them too)."));
   motion_->addItem(tr("Turntable steps"), static_cast<int>(sim::Scenario::Turntable));
+  motion_->addItem(tr("Walk with turns"), static_cast<int>(sim::Scenario::Walk));
   QStringList labels;
   for (int b = 0; b < 12; ++b) labels << QString::number(b * 30) + QChar(0x00B0);
   bins_->setHorizontalHeaderLabels(labels);

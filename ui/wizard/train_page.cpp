@@ -19,7 +19,7 @@ TrainPage::TrainPage(WizardState& state)
     : s_(state),
       loss_(new TimeChart(tr("Training loss (mean squared correction error)"), tr("epoch"),
                           tr("MSE (deg^2)"), this)),
-      table_(new QTableWidget(0, 4, this)),
+      table_(new QTableWidget(0, 5, this)),
       status_(new QLabel(this)),
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)),
@@ -27,12 +27,14 @@ TrainPage::TrainPage(WizardState& state)
   setTitle(tr("5. Train"));
   setSubTitle(
       tr("A BP network learns the heading error the ellipsoid fit leaves; it is compared with "
-         "the deviation table and with no correction on held-out time blocks."));
+         "the deviation table and with no correction on held-out time blocks (validation blocks "
+         "choose, test blocks judge)."));
   trainSeries_ = loss_->addSeries(tr("training"));
   validationSeries_ = loss_->addSeries(tr("validation"));
   loss_->setMinimumHeight(300);
-  table_->setHorizontalHeaderLabels({tr("method"), tr("held-out RMS (deg)"),
-                                     tr("held-out max |error| (deg)"), tr("per-sample RMS (deg)")});
+  table_->setHorizontalHeaderLabels({tr("method"), tr("validation RMS (deg)"), tr("test RMS (deg)"),
+                                     tr("test max |error| (deg)"),
+                                     tr("test per-sample RMS (deg)")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->hide();
   table_->setMaximumHeight(170);
@@ -66,6 +68,8 @@ void TrainPage::start() {
   if (watcher_.isRunning() || !s_.headingData) return;
   s_.models.reset();
   s_.comparison.reset();
+  s_.selection.reset();
+  s_.choice.reset();
   loss_->clearAll();
   table_->setRowCount(0);
   progress_->setRange(0, s_.settings.maxEpochs);
@@ -77,6 +81,9 @@ void TrainPage::start() {
   neural::SplitOptions split;
   split.blockS = s_.settings.splitBlockS;
   split.guardS = std::min(0.5, split.blockS / 10);
+  split.trainBlocks = s_.settings.splitTrainBlocks;
+  split.validationBlocks = s_.settings.splitValidationBlocks;
+  split.testBlocks = s_.settings.splitTestBlocks;
   s_.split = neural::splitByTimeBlocks(s_.headingData->t, s_.headingData->usable, split);
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   pending_ = std::make_shared<evaluation::HeadingModels>();
@@ -133,20 +140,27 @@ void TrainPage::finished() {
   s_.models = *pending_;
   s_.comparison = *pendingComparison_;
   s_.selection = *pendingSelection_;
-  const auto& methods = s_.comparison->methods;
+  // The three methods the wizard can write (the Fourier series stays in the report's table).
+  const std::array<const char*, 3> methods{"network", "deviation_table", "none"};
   table_->setRowCount(static_cast<int>(methods.size()));
   for (int i = 0; i < table_->rowCount(); ++i) {
-    const auto& m = methods[static_cast<std::size_t>(i)];
-    table_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(m.name)));
-    table_->setItem(i, 1, new QTableWidgetItem(QString::number(m.metrics.blocks.rmsDeg, 'f', 3)));
-    table_->setItem(i, 2,
-                    new QTableWidgetItem(QString::number(m.metrics.blocks.maxAbsDeg, 'f', 3)));
-    table_->setItem(i, 3, new QTableWidgetItem(QString::number(m.metrics.samples.rmsDeg, 'f', 3)));
+    const std::string name = methods[static_cast<std::size_t>(i)];
+    const auto& test = s_.comparison->of(name);
+    const double figures[] = {s_.selection->of(name).blocks.rmsDeg, test.blocks.rmsDeg,
+                              test.blocks.maxAbsDeg, test.samples.rmsDeg};
+    table_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(name)));
+    for (int col = 1; col <= 4; ++col)
+      table_->setItem(i, col, new QTableWidgetItem(QString::number(figures[col - 1], 'f', 3)));
   }
+  evaluation::ChoiceOptions choice;
+  choice.marginDeg = s_.settings.choiceMarginDeg;
+  choice.rmsLimitDeg = s_.settings.validateRmsLimitDeg;
+  choice.maxLimitDeg = s_.settings.validateMaxLimitDeg;
+  s_.choice = evaluation::chooseHeadingMethod(*s_.selection, *s_.comparison, choice);
   const auto& r = s_.models->report;
   status_->setText(
       tr("Trained %1 epochs (%2): training MSE %3, validation MSE %4 deg^2. Held out: %5 test "
-         "samples of %6 (train %7, validation %8).")
+         "samples of %6 (train %7, validation %8). %9.")
           .arg(r.epochs)
           .arg(QString::fromStdString(r.stopReason))
           .arg(r.trainMse, 0, 'g', 3)
@@ -154,7 +168,8 @@ void TrainPage::finished() {
           .arg(s_.split.test.size())
           .arg(s_.headingData->t.size())
           .arg(s_.split.train.size())
-          .arg(s_.split.validation.size()));
+          .arg(s_.split.validation.size())
+          .arg(QString::fromStdString(s_.choice->why)));
   s_.lossImage = loss_->grab().toImage();
   emit completeChanged();
 }

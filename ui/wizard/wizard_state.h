@@ -10,6 +10,7 @@
 #include "core/calibration/fit.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/evaluation/heading_data.h"
+#include "core/evaluation/method_choice.h"
 #include "core/neural/time_split.h"
 #include "device/simulator/motion.h"
 #include "device/writeback/write_result.h"
@@ -20,15 +21,21 @@ namespace magcal::ui {
 class DeviceSession;
 
 struct WizardSettings {
-  std::size_t collectTarget = 300;                    ///< accepted samples for a full sphere
-  double gapsLimitPercent = 15.0;                     ///< MotionCal's "send cal" gate
-  double headingSeconds = 90.0;                       ///< length of the heading recording
-  sim::Scenario headingMotion = sim::Scenario::Walk;  ///< simulated rig while recording headings
+  std::size_t collectTarget = 300;  ///< accepted samples for a full sphere
+  double gapsLimitPercent = 15.0;   ///< MotionCal's "send cal" gate
+  double headingSeconds = 90.0;     ///< length of the heading recording
+  /// Simulated rig while recording headings: the turntable's 30 deg steps (5 s each) visit every
+  /// bin of Table 1 in 60 s; the walk's 90 deg turns only four.
+  sim::Scenario headingMotion = sim::Scenario::Turntable;
   int headingBinsRequired = 12;  ///< 30 deg bins of reference heading with data
-  double splitBlockS = 5.0;      ///< time-block split for training / test
+  /// Time-block split: 1 s blocks, 2 train / 1 validation / 2 test in every 5 s, so almost every
+  /// turntable step (and every walking leg) has validation and test blocks of its own.
+  double splitBlockS = 1.0;
+  int splitTrainBlocks = 2, splitValidationBlocks = 1, splitTestBlocks = 2;
   int maxEpochs = 200;
   double validateRmsLimitDeg = 1.5;  ///< held-out block RMS of the chosen correction
   double validateMaxLimitDeg = 4.0;  ///< held-out block max |error|
+  double choiceMarginDeg = 0.05;     ///< a correction must beat none by this on validation
 };
 
 struct WizardState {
@@ -51,6 +58,7 @@ struct WizardState {
       selection;  ///< on the validation blocks: picks the method
   std::optional<evaluation::HeadingComparison> comparison;  ///< on the held-out test blocks
   // Validate
+  std::optional<evaluation::MethodChoice> choice;  ///< chosen on selection, judged on comparison
   QString chosenMethod = QStringLiteral("network");
   bool validationPassed = false;
   bool validationOverridden = false;  ///< the operator confirmed writing despite a fail
