@@ -134,8 +134,8 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   // A very weak prior on the centre (two radii) only keeps planar data finite.
   base.priors.mean.head<3>() = sphere->hardIron;
   base.priors.sigma.head<3>().setConstant(2.0 * sphere->fieldStrength);
-  const GyroCentre gyro = applyGyroCentrePrior(samples, options, base.priors);
   const Observability obs = assessObservability(samples, sphere->hardIron);
+  const GyroCentre gyro = applyGyroCentrePrior(samples, options, base.priors, *full, obs);
   if (obs.narrow()) {
     // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
     // the radius near an algebraic solution; the data still move the directions they determine.
@@ -183,6 +183,9 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     for (std::size_t i = 0; i < samples.size(); ++i)
       folds[i] = foldOfRegion[static_cast<std::size_t>(regions[i])];
   }
+  // One fold-ordered copy of the samples serves every model's LM passes and cross-validation.
+  const fit::SampleColumns columns =
+      fit::columnsOf(samples, folds.empty() ? nullptr : &folds, kFolds, base.weights);
 
   struct Trial {
     FitModel model;
@@ -201,12 +204,12 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
       ro.folds = &folds;
       ro.foldCount = kFolds;
     }
-    fit::Refined refined = fit::refine(samples, fit::thetaFrom(start, ro.shape), ro);
+    fit::Refined refined = fit::refine(columns, fit::thetaFrom(start, ro.shape), ro);
     ModelCandidate c;
     c.model = model;
     c.trainRms = refined.residualRms;
     if (!folds.empty()) {
-      const auto cv = fit::crossValidate(samples, folds, kFolds, refined, ro);
+      const auto cv = fit::crossValidate(columns, refined, ro);
       c.heldOutRms = cv.heldOutRms;
       c.trainRms = cv.trainRms;
     }

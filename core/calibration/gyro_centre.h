@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/calibration/algebraic_fit.h"
 #include "core/calibration/fit.h"
+#include "core/calibration/fit_quality.h"
 #include "core/calibration/geometric_fit.h"
 #include "core/calibration/gyro_hard_iron.h"
 
@@ -20,7 +22,11 @@ struct GyroCentre {
 };
 
 /// Sets priors.mean/sigma of the centre when options carry a usable gyroscope; else leaves them.
+/// The kinematic equation holds for W (m - b): 1 % soft iron ignored biases b by about 0.25 uT
+/// on 50 uT. It is taken in the frame of the algebraic full ellipsoid `full` where the
+/// directions support that shape (not narrow, axis ratio < 1.5), else in the raw frame.
 GyroCentre applyGyroCentrePrior(const std::vector<Eigen::Vector3d>& samples,
-                                const FitOptions& options, fit::Priors& priors);
+                                const FitOptions& options, fit::Priors& priors,
+                                const EllipsoidEstimate& full, const Observability& obs);
 
 }  // namespace magcal
