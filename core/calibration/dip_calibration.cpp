@@ -81,14 +81,13 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
   refined.sigmaEstimate = 1.0;
   refined.iterations = dip.iterations;
   refined.termination = "joint dip fit, " + dip.termination;
-  refined.downweighted = dip.downweighted;
+  refined.downweighted = options.robust ? dip.downweighted : 0;
   fit::RefineOptions ro = fullOptions;
   ro.shape = fit::Shape::Full;
   ro.noiseSigma = 1.0;
   ro.priors.sigma.setZero();
   ro.reportedPriors.reset();
   FitResult r = summarise(samples, options, FitModel::Full, ro, refined, observability);
-  r.outliersDownweighted = options.robust ? dip.downweighted : 0;
 
   AccelerometerAlignment& a = r.accelerometerAlignment;
   a.used = true;
@@ -101,6 +100,8 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
   a.verticalComponent = dip.vertical * scale;
   a.gravity = dip.gravity;
   a.downweighted = dip.downweighted;
+  a.verticalSigma = dip.sigmaVertical * scale;
+  a.horizontalSigma = dip.sigmaHorizontal * scale;
   for (auto& w : r.verdict.warnings)
     if (w.rfind("narrow tilt", 0) == 0) {
       std::ostringstream s;
@@ -113,6 +114,10 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
         << " deg) is reported beside it";
       w = s.str();
     }
+  if (!options.robust && dip.downweighted > 0)
+    r.verdict.warnings.push_back(std::to_string(dip.downweighted) +
+                                 " samples down-weighted in the dip fit (accelerometer off "
+                                 "gravity: motion or jerks)");
   return r;
 }
 

@@ -73,6 +73,7 @@ struct AccelerometerAlignment {
   double verticalComponent = 0.0;  ///< d = n.c, input units (sign: accelerometer convention)
   double gravity = 0.0;            ///< median |a|, accelerometer units
   std::size_t downweighted = 0;    ///< samples down-weighted (dynamic acceleration, robust)
+  double verticalSigma = 0.0, horizontalSigma = 0.0;  ///< residual noise of r_v, r_h found
 };
 
 struct Verdict {

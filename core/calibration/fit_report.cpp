@@ -55,7 +55,8 @@ std::string FitResult::report() const {
       << " deg; magnetometer-to-accelerometer rotation (" << a.rotationDeg.x() << ", "
       << a.rotationDeg.y() << ", " << a.rotationDeg.z() << ") +- (" << a.rotationSigmaDeg.x()
       << ", " << a.rotationSigmaDeg.y() << ", " << a.rotationSigmaDeg.z()
-      << ") deg, reported only (the applied W is symmetric)\n";
+      << ") deg, reported only (the applied W is symmetric); residual sigma vertical "
+      << a.verticalSigma << ", horizontal " << a.horizontalSigma << " " << u << "\n";
     s.precision(3);
   }
   s << "Verdict: " << (verdict.pass ? "PASS" : "FAIL") << "\n";
