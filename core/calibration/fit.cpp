@@ -134,8 +134,8 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   // A very weak prior on the centre (two radii) only keeps planar data finite.
   base.priors.mean.head<3>() = sphere->hardIron;
   base.priors.sigma.head<3>().setConstant(2.0 * sphere->fieldStrength);
+  const GyroCentre gyro = applyGyroCentrePrior(samples, options, base.priors, *full);
   const Observability obs = assessObservability(samples, sphere->hardIron);
-  const GyroCentre gyro = applyGyroCentrePrior(samples, options, base.priors, *full, obs);
   if (obs.narrow()) {
     // Limited tilt: the geometric optimum runs away to a huge flat ellipsoid. Keep the shape and
     // the radius near an algebraic solution; the data still move the directions they determine.

@@ -1,7 +1,6 @@
 #include "core/calibration/gyro_centre.h"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
 
@@ -9,31 +8,29 @@ namespace magcal {
 
 GyroCentre applyGyroCentrePrior(const std::vector<Eigen::Vector3d>& samples,
                                 const FitOptions& options, fit::Priors& priors,
-                                const EllipsoidEstimate& full, const Observability& obs) {
+                                const EllipsoidEstimate& full) {
   GyroCentre g;
   if (options.gyroscope.empty()) return g;
+  char text[256];
+  // The equation is taken in the raw frame: it holds for W (m - b), and 5 % soft iron ignored
+  // biases b by 1.4 uT. Taking it in the ellipsoid's symmetric frame made BROAD 01/04 worse
+  // (1.84 -> 1.97, 1.74 -> 2.05 deg): that frame is not the gyroscope's. So it is only used
+  // where the algebraic ellipsoid is near a sphere (BROAD 1.03..1.04).
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(full.softIron, Eigen::EigenvaluesOnly);
   const double ratio = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
-  const Eigen::Matrix3d shape =
-      obs.narrow() || !(ratio < 1.5) ? Eigen::Matrix3d::Identity() : full.softIron;
-  std::string why;
-  // With m' = W m and b' = W b the equation is the plain one: estimate b', map it back.
-  const bool identity = shape.isIdentity(0.0);
-  std::vector<Eigen::Vector3d> corrected;
-  if (!identity) {
-    corrected.reserve(samples.size());
-    for (const auto& m : samples) corrected.push_back(shape * m);
+  if (!(ratio < kGyroCentreMaxAxisRatio)) {
+    std::snprintf(text, sizeof text,
+                  "gyroscope not used for the hard iron: the ellipsoid's axis ratio %.3f is above "
+                  "%.2f, soft iron would bias the rotation equation",
+                  ratio, kGyroCentreMaxAxisRatio);
+    g.note = text;
+    return g;
   }
-  g.estimate = estimateGyroHardIron(identity ? samples : corrected, options.gyroscope, options.time,
-                                    {}, &why);
+  std::string why;
+  g.estimate = estimateGyroHardIron(samples, options.gyroscope, options.time, {}, &why);
   if (!g.estimate) {
     g.note = "gyroscope not used for the hard iron: " + why;
     return g;
-  }
-  if (!identity) {
-    const Eigen::Matrix3d inverse = shape.inverse();
-    g.estimate->hardIron = inverse * g.estimate->hardIron;
-    g.estimate->covariance = inverse * g.estimate->covariance * inverse.transpose();
   }
   // The two estimates are independent (rotation vs. sphere), so the centre prior simply carries
   // the gyroscope's estimate and 1-sigma; the fit weighs it against the ellipsoid's own.
@@ -41,7 +38,6 @@ GyroCentre applyGyroCentrePrior(const std::vector<Eigen::Vector3d>& samples,
   const Eigen::Vector3d sigma = e.covariance.diagonal().cwiseSqrt();
   priors.mean.head<3>() = e.hardIron;
   priors.sigma.head<3>() = sigma;
-  char text[256];
   std::snprintf(text, sizeof text,
                 "hard iron prior from the gyroscope: (%.3g, %.3g, %.3g) +- (%.2g, %.2g, %.2g), "
                 "magnetometer %s the gyroscope by %.1f ms",

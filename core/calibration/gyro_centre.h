@@ -10,7 +10,6 @@
 
 #include "core/calibration/algebraic_fit.h"
 #include "core/calibration/fit.h"
-#include "core/calibration/fit_quality.h"
 #include "core/calibration/geometric_fit.h"
 #include "core/calibration/gyro_hard_iron.h"
 
@@ -21,12 +20,13 @@ struct GyroCentre {
   std::string note;  ///< for the report: what was used, or why the gyroscope was not
 };
 
-/// Sets priors.mean/sigma of the centre when options carry a usable gyroscope; else leaves them.
-/// The kinematic equation holds for W (m - b): 1 % soft iron ignored biases b by about 0.25 uT
-/// on 50 uT. It is taken in the frame of the algebraic full ellipsoid `full` where the
-/// directions support that shape (not narrow, axis ratio < 1.5), else in the raw frame.
+/// Above this axis ratio of the algebraic ellipsoid the gyroscope is not used (soft iron).
+constexpr double kGyroCentreMaxAxisRatio = 1.06;
+
+/// Sets priors.mean/sigma of the centre when options carry a usable gyroscope and the
+/// algebraic full ellipsoid `full` is near a sphere; else leaves them and says why in the note.
 GyroCentre applyGyroCentrePrior(const std::vector<Eigen::Vector3d>& samples,
                                 const FitOptions& options, fit::Priors& priors,
-                                const EllipsoidEstimate& full, const Observability& obs);
+                                const EllipsoidEstimate& full);
 
 }  // namespace magcal

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
 
 #include "core/calibration/algebraic_fit.h"
 #include "core/calibration/fit.h"
@@ -21,6 +23,36 @@ bool hasWarning(const FitResult& r, const std::string& word) {
   for (const auto& w : r.verdict.warnings)
     if (w.find(word) != std::string::npos) return true;
   return false;
+}
+
+const std::string kTrial32 = kData + "/broad/32_disturbed_attached_magnet_1cm_28p57Hz.csv";
+
+std::vector<Eigen::Vector3d> gyroscopeOf(const std::string& path) {
+  return testing::vectors(testing::readCsv(path), "gyr_x", "gyr_y", "gyr_z");
+}
+
+/// The samples `use` selects, with gyroscope and time stamps for FitOptions.
+struct Selection {
+  std::vector<Eigen::Vector3d> mag, gyro;
+  std::vector<double> time;
+  [[nodiscard]] FitOptions withGyro(FitOptions o = {}) const {
+    o.gyroscope = gyro;
+    o.time = time;
+    return o;
+  }
+};
+
+template <typename Select>
+Selection select(const testing::ReferencedRecording& rec, const std::vector<Eigen::Vector3d>& gyro,
+                 Select use) {
+  Selection s;
+  for (std::size_t i = 0; i < rec.mag.size(); ++i)
+    if (use(i)) {
+      s.mag.push_back(rec.mag[i]);
+      s.gyro.push_back(gyro[i]);
+      s.time.push_back(rec.time[i]);
+    }
+  return s;
 }
 
 TEST(FitReal, BroadTrial01AutoDoesNotMakeHeadingWorse) {
@@ -73,6 +105,47 @@ TEST(FitReal, BroadTrial32HardIronSegmentRecoversTheMagnet) {
   EXPECT_LT(fitted, 1.15 * reference);  // MotionCal 1.08x, plain sphere 1.15x in the notes
   EXPECT_LT(fitted, fullFit);           // model selection refuses the unsupported full fit
   EXPECT_NE(r.model, FitModel::Full);
+}
+
+TEST(FitReal, BroadTrial32GyroscopeCentreMeetsTheGoal) {
+  const auto rec = testing::readBroad(kTrial32);
+  const auto control = [&](std::size_t i) { return rec.time[i] >= 101 && rec.time[i] <= 125; };
+  const auto segment = [&](std::size_t i) { return rec.time[i] >= 40 && rec.time[i] <= 89; };
+  const Selection s = select(rec, gyroscopeOf(kTrial32), segment);
+  const FitResult r = fitCalibration(s.mag, s.withGyro());
+  const double reference = headingErrorAgainstReferenceDeg(rec, Calibration{}, control);
+  const double fitted = headingErrorAgainstReferenceDeg(rec, r.calibration, segment);
+  std::printf("BROAD 32 with gyroscope: auto (%s) %.3f deg (%.3fx), centre (%.2f, %.2f, %.2f)\n",
+              toString(r.model).c_str(), fitted, fitted / reference, r.calibration.hardIron.x(),
+              r.calibration.hardIron.y(), r.calibration.hardIron.z());
+  for (const auto& w : r.verdict.warnings) std::printf("  %s\n", w.c_str());
+  // Goal 1.05x. The floor: the best constant hard iron, found against the optical reference
+  // itself (DISABLED_BroadTrial32Floor), gives 1.006x at (-6.49, -1.25, 58.22).
+  EXPECT_LT(fitted, 1.05 * reference);
+  EXPECT_LT((r.calibration.hardIron - Eigen::Vector3d(-6.49, -1.25, 58.22)).norm(), 0.5);
+  EXPECT_LT((r.calibration.hardIron - Eigen::Vector3d(-7.2, -1.0, 58.0)).norm(), 1.0);
+  EXPECT_TRUE(hasWarning(r, "gyroscope")) << r.report();
+  EXPECT_TRUE(r.verdict.pass) << r.report();
+}
+
+TEST(FitReal, BroadTrials01And04GyroscopeCentreDoesNotMakeHeadingWorse) {
+  for (const std::string name : {"01_undisturbed_slow_rotation_A_28p57Hz.csv",
+                                 "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv"}) {
+    const std::string path = kData + "/broad/" + name;
+    const auto rec = testing::readBroad(path);
+    const auto movement = [&](std::size_t i) { return static_cast<bool>(rec.movement[i]); };
+    const Selection all = select(rec, gyroscopeOf(path), [](std::size_t) { return true; });
+    const double raw = headingErrorAgainstReferenceDeg(rec, Calibration{}, movement);
+    const double without =
+        headingErrorAgainstReferenceDeg(rec, fitCalibration(all.mag).calibration, movement);
+    const FitResult r = fitCalibration(all.mag, all.withGyro());
+    const double with = headingErrorAgainstReferenceDeg(rec, r.calibration, movement);
+    std::printf("BROAD %.2s: raw %.3f deg, auto %.3f, auto with gyroscope (%s) %.3f\n",
+                name.c_str(), raw, without, toString(r.model).c_str(), with);
+    EXPECT_LE(with, raw) << name;
+    EXPECT_LE(with, without * 1.01) << name;
+    EXPECT_TRUE(r.verdict.pass) << r.report();
+  }
 }
 
 // Diagnostic, not part of ctest (--gtest_also_run_disabled_tests): where the BROAD 32 gap to

@@ -79,9 +79,9 @@ TEST(GyroHardIron, RecoversCentreAndLagOverSeeds) {
   EXPECT_LE(beyond, 2);   // of 15 components
 }
 
-TEST(GyroHardIron, SoftIronIgnoredBiasesItTheFitTakesItInTheEllipsoidFrame) {
-  // The equation holds for W (m - b): in the raw frame 5 % soft iron biases b by about 1 uT; the
-  // fit takes it in the algebraic ellipsoid's frame (full coverage) and stays sound.
+TEST(GyroHardIron, SoftIronBiasesItSoTheFitRefusesItThenAndSaysWhy) {
+  // The equation holds for W (m - b): in the raw frame 5 % soft iron biases b by about 1.4 uT,
+  // so on such an ellipsoid the fit does not use the gyroscope, and says so.
   const Eigen::Vector3d b(12.0, -30.0, 45.0);
   const Recording r = tumble(b, 0.012, 3, false, 50.0, 40.0, 0.05);
   const auto raw = estimateGyroHardIron(r.mag, r.gyro, r.time);
@@ -95,9 +95,10 @@ TEST(GyroHardIron, SoftIronIgnoredBiasesItTheFitTakesItInTheEllipsoidFrame) {
               (raw->hardIron - b).norm(), (with.calibration.hardIron - b).norm(),
               (without.calibration.hardIron - b).norm());
   EXPECT_GT((raw->hardIron - b).norm(), 0.5);
-  EXPECT_LT((with.calibration.hardIron - b).norm(), 0.15);
-  EXPECT_LT((with.calibration.hardIron - b).norm(),
-            (without.calibration.hardIron - b).norm() + 0.05);
+  EXPECT_NEAR((with.calibration.hardIron - without.calibration.hardIron).norm(), 0.0, 1e-9);
+  bool said = false;
+  for (const auto& w : with.verdict.warnings) said = said || w.find("axis ratio") != w.npos;
+  EXPECT_TRUE(said) << with.report();
 }
 
 TEST(GyroHardIron, RefusesRotationAboutOneAxis) {
