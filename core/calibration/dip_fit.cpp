@@ -258,7 +258,7 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
 
   DipFitted out;
   out.gravity = prep.gravity;
-  const int rounds = 3;
+  const int rounds = 2;  // the second starts at the first one's noise estimate
   int iterations = 0;
   std::string termination = "iteration limit";
   Normal current;
@@ -289,8 +289,8 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
           current = next;
           accepted = true;
           lambda = std::max(lambda * 0.2, 1e-12);
-          if (gain <= 1e-10 * current.cost + 1e-300) {
-            termination = "converged (relative cost change below 1e-10)";
+          if (gain <= 1e-8 * current.cost + 1e-300) {
+            termination = "converged (relative cost change below 1e-8)";
             break;
           }
         }
