@@ -61,9 +61,10 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
     return std::nullopt;
   }
   // An accelerometer that does not see gravity (motion, wrong time alignment) scatters the
-  // vertical component far beyond the magnetometer noise: do not trust it then.
+  // vertical component far beyond the magnetometer noise (and beyond 0.5 % of R, so noise-free
+  // data are not judged by rounding): do not trust it then.
   const double magSigma = std::max(fullFit.sigmaEstimate, 1e-9 * dip.theta(3));
-  if (dip.sigmaVertical > 4.0 * magSigma) {
+  if (dip.sigmaVertical > std::max(4.0 * magSigma, 0.005 * dip.theta(3))) {
     std::ostringstream s;
     s.precision(3);
     s << "accelerometer not used for the dip fit: the field's vertical component scatters by "

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "core/calibration/fit.h"
@@ -142,6 +143,48 @@ TEST(FitSimulated, LimitedTiltWithAccelerometerDipBeatsMagnetometerOnly) {
   EXPECT_NEAR(flipped.headingRms, dip.headingRms, 1e-6);
 }
 
+TEST(FitSimulated, LimitedTiltDipFitIsExactOnNoiseFreeData) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  so.noise = 0.0;
+  so.accelNoise = 0.0;
+  so.seed = 4;
+  const auto data = sim::simulate(so);
+  FitOptions fo;
+  fo.accelerometer = data.accelerometer;
+  const FitResult r = fitCalibration(data.mag, fo);
+  ASSERT_TRUE(r.accelerometerAlignment.used) << r.report();
+  EXPECT_LT((r.calibration.hardIron - data.truth.hardIron).norm(), 1e-5) << r.report();
+  // Same ellipsoid: W up to the overall scale, which R carries.
+  const Eigen::Matrix3d w =
+      r.calibration.softIron / std::cbrt(r.calibration.softIron.determinant());
+  const Eigen::Matrix3d t = data.truth.softIron / std::cbrt(data.truth.softIron.determinant());
+  EXPECT_LT((w - t).norm(), 1e-6);
+  const Eigen::AngleAxisd q(data.model.distortion().inverse() * data.truth.softIron.inverse());
+  const Eigen::Vector3d rTrue = q.angle() * q.axis() * 180.0 / 3.14159265358979;
+  EXPECT_LT((r.accelerometerAlignment.rotationDeg - rTrue).norm(), 1e-4);
+  EXPECT_NEAR(r.accelerometerAlignment.dipDeg, 60.0, 1e-6);
+  EXPECT_LT(sim::headingErrorRmsDeg(r.calibration, data.model, 50, 60), 1e-5);
+}
+
+TEST(FitSimulated, LimitedTiltDipFitRefusesAnAccelerometerThatDoesNotSeeGravity) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  const auto data = sim::simulate(so);
+  FitOptions fo;
+  fo.accelerometer.assign(data.accelerometer.rbegin(), data.accelerometer.rend());  // misaligned
+  const FitResult r = fitCalibration(data.mag, fo);
+  const FitResult plain = fitCalibration(data.mag);
+  EXPECT_FALSE(r.accelerometerAlignment.used);
+  bool warned = false;
+  for (const auto& w : r.verdict.warnings)
+    warned |= w.find("accelerometer not used") != std::string::npos;
+  EXPECT_TRUE(warned) << r.report();
+  EXPECT_LT((r.calibration.hardIron - plain.calibration.hardIron).norm(), 1e-12);
+}
+
 TEST(FitSimulated, LimitedTiltDipFitReportsAlignmentAndSurvivesDynamicAcceleration) {
   sim::ScenarioOptions so;
   so.scenario = sim::Scenario::Tilt30;
@@ -215,14 +258,16 @@ TEST(FitSimulated, DISABLED_LimitedTiltDipPerSeed) {
 }
 
 TEST(FitSimulated, DISABLED_LimitedTiltDipDiagnostics) {
+  const char* env = std::getenv("MAGCAL_SEEDS");
+  const int seeds = env ? std::atoi(env) : 20;
   for (std::size_t n : {650u, 1000u}) {
     sim::ScenarioOptions so;
     so.scenario = sim::Scenario::Tilt30;
     so.samples = n;
-    const SeedStats plain = runSeeds(so, FitOptions{}, 20);
-    const SeedStats dip = runSeeds(so, FitOptions{}, 20, false, 1);
-    const SeedStats flipped = runSeeds(so, FitOptions{}, 20, false, -1);
-    const SeedStats wmm = runSeeds(so, FitOptions{}, 20, true, 1);
+    const SeedStats plain = runSeeds(so, FitOptions{}, seeds);
+    const SeedStats dip = runSeeds(so, FitOptions{}, seeds, false, 1);
+    const SeedStats flipped = runSeeds(so, FitOptions{}, seeds, false, -1);
+    const SeedStats wmm = runSeeds(so, FitOptions{}, seeds, true, 1);
     std::printf(
         "tilt30 N=%zu: without accel %.4f (z %.2f), dip %.4f (z %.2f, %d beyond 3 sigma, "
         "predicted %.4f), flipped accel %.4f, dip + WMM %.4f (z %.2f)\n",
