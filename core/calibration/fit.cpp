@@ -295,6 +295,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
                                    "full model";
       }
       dip->candidates = std::move(candidates);
+      if (!gyro.note.empty()) dip->verdict.warnings.push_back(gyro.note);
       return *dip;
     }
   }
