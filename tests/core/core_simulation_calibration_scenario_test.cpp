@@ -21,11 +21,25 @@ double maxTiltDeg(const SimulatedData& d) {
 TEST(CalibrationScenario, NoiseFreeReadingsLieOnTheTruthSphere) {
   ScenarioOptions o;
   o.noise = 0.0;
+  o.accelNoise = 0.0;
   const auto d = simulate(o);
   ASSERT_EQ(d.mag.size(), 1000u);
   for (const auto& m : d.mag) EXPECT_NEAR(d.truth.apply(m).norm(), 50.0, 1e-9);
   // The accelerometer reads -g along body z when level and is always 9.81 long.
   for (const auto& a : d.accelerometer) EXPECT_NEAR(a.norm(), 9.80665, 1e-9);
+}
+
+TEST(CalibrationScenario, AccelerometerNoiseHasTheStatedSizeAndLeavesTheMagnetometerAlone) {
+  ScenarioOptions o;  // accelNoise 0.02 m/s^2 per axis by default
+  const auto noisy = simulate(o);
+  o.accelNoise = 0.0;
+  const auto clean = simulate(o);
+  double ss = 0;
+  for (std::size_t i = 0; i < clean.mag.size(); ++i) {
+    EXPECT_EQ(noisy.mag[i], clean.mag[i]);
+    ss += (noisy.accelerometer[i] - clean.accelerometer[i]).squaredNorm();
+  }
+  EXPECT_NEAR(std::sqrt(ss / (3.0 * clean.mag.size())), 0.02, 0.002);
 }
 
 TEST(CalibrationScenario, MotionsCoverWhatTheyClaim) {
