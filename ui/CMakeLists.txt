@@ -24,3 +24,10 @@ set_source_files_properties(${MAGCAL_TS_FILES} PROPERTIES
 qt5_add_translation(MAGCAL_QM_FILES ${MAGCAL_TS_FILES})
 add_custom_target(magcal_translations ALL DEPENDS ${MAGCAL_QM_FILES})
 add_dependencies(magcal_ui magcal_translations)
+# `cmake --build <dir> --target magcal_lupdate` refreshes the .ts files from the sources (never in a
+# normal build: it edits the source tree). -I lets lupdate read the headers the .cpp files include,
+# without which it cannot resolve `magcal::ui::Class::` and files tr() under a wrong context.
+add_custom_target(magcal_lupdate
+  COMMAND Qt5::lupdate -I ${PROJECT_SOURCE_DIR} -locations none
+          ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app/magcal-workstation -ts ${MAGCAL_TS_FILES}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)

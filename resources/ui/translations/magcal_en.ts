@@ -51,22 +51,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS %1.&lt;/b&gt; The %2 samples collected so far are kept; reconnect to go on.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%v of %m samples</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; samples accepted (minimum spacing %2 uT). Start rotating the unit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; samples accepted (spacing %2 uT)&lt;br&gt;coverage %3 % of 100 regions&lt;br&gt;gaps %4 (limit 15 %)&lt;br&gt;variance %5 (limit 4.5 %)&lt;br&gt;wobble %6 (limit 4 %)&lt;br&gt;fit error %7 (limit 5 %)&lt;br&gt;rough |B| %8 uT</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;Coverage target reached.&lt;/b&gt; Press Next to fit.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -84,6 +68,42 @@
     </message>
     <message>
         <source>At least 40 samples are needed for any fit; %1 so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%p % of the target count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>closed (not connected)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS %1 at %2, %3 samples kept.&lt;/b&gt; Reconnect to go on; the count continues from %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;AHRS reconnected at %1; collection resumed at %2 samples.&lt;/span&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AHRS: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AHRS: </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accepted &lt;b&gt;%1&lt;/b&gt; spaced samples (target %2, minimum spacing %3 uT). Start rotating the unit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accepted &lt;b&gt;%1&lt;/b&gt; spaced samples (target %2) - coverage &lt;b&gt;%3 %&lt;/b&gt; of regions, gaps %4 (limit %5 %)&lt;br&gt;&lt;small&gt;spacing %6 uT; variance %7 (limit 4.5 %), wobble %8 (limit 4 %), fit error %9 (limit 5 %), rough |B| %10 uT&lt;/small&gt;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -222,6 +242,13 @@
     </message>
 </context>
 <context>
+    <name>magcal::ui::DeviceSession</name>
+    <message>
+        <source>not in the recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>magcal::ui::FinishPage</name>
     <message>
         <source>8. Finish</source>
@@ -252,10 +279,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Fit: %1. Heading validation: %2%3. Write-back: %4.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>pass</source>
         <translation type="unfinished"></translation>
     </message>
@@ -278,6 +301,10 @@
     <message>
         <source>Saved:
 %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -391,10 +418,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Record the AHRS and the reference together while the unit turns through every heading: walk with 90 deg turns, or step a turntable.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Walk with turns</source>
         <translation type="unfinished"></translation>
     </message>
@@ -452,6 +475,10 @@
     </message>
     <message>
         <source>Aligning the streams and running the attitude filter...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record the AHRS and the reference together while the unit turns through every heading: step a turntable through 30 deg steps, or walk with 90 deg turns (then turn through the headings between them too).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -569,6 +596,94 @@
         <source>&lt;b&gt;Heading error over the last %1 s&lt;/b&gt;: mean %2 deg, RMS %3 deg, max %4 deg (%5 paired samples)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Record...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record both raw streams into a crash-safe recording file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play a recording back into the dashboard instead of the devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>real time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>4x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>16x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recorded &lt;b&gt;%1&lt;/b&gt;: AHRS %2 samples, reference %3 samples (%4 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording %1 cannot be read back: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;&amp;#9679; Recording&lt;/b&gt; to &lt;b&gt;%1&lt;/b&gt;: AHRS %2, reference %3 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay of &lt;b&gt;%1&lt;/b&gt; finished: AHRS %2, reference %3 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#1f77b4&apos;&gt;&amp;#9654; Replaying&lt;/b&gt; &lt;b&gt;%1&lt;/b&gt;: AHRS %2, reference %3 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record both streams to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MagCal recordings (*.magrec)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MagCal recordings (*.magrec);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot replay</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::MainWindow</name>
@@ -610,14 +725,6 @@
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Open calibration...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Save calibration...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -676,19 +783,144 @@
         <source>&lt;b&gt;MagCal Workstation %1&lt;/b&gt;&lt;p&gt;Magnetometer calibration and heading correction for micro-AHRS units: ellipsoid fit with uncertainty, BP network for residual heading error, validation before write-back.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Open session...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save session...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;calibration...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save c&amp;alibration...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session saved to %1 (%2 samples, %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no calibration yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1: %2 samples, %3 heading samples%4. Tools &gt; Calibration wizard continues from the fit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, calibration applied</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MagCal sessions (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing was changed.
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MagCal sessions (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration files (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration %1 applied to the live view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences saved; a new language applies to windows opened from now on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>World magnetic model unavailable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Site latitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Site longitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Site altitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::TrainPage</name>
     <message>
-        <source>Training loss (mean squared correction error)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>epoch</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE (deg^2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -704,10 +936,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>A BP network learns the heading error the ellipsoid fit leaves; it is compared with the deviation table and with no correction on held-out time blocks.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>training</source>
         <translation type="unfinished"></translation>
     </message>
@@ -717,18 +945,6 @@
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>held-out RMS (deg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>held-out max |error| (deg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>per-sample RMS (deg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -744,7 +960,35 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Trained %1 epochs (%2): training MSE %3, validation MSE %4 deg^2. Held out: %5 test samples of %6 (train %7, validation %8).</source>
+        <source>Training loss (correction MSE relative to the uncorrected error)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>relative MSE (1 = uncorrected)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A BP network learns the heading error the ellipsoid fit leaves; it is compared with the deviation table and with no correction on held-out time blocks (validation blocks choose, test blocks judge).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validation RMS (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>test RMS (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>test max |error| (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>test per-sample RMS (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trained %1 epochs (%2): relative training MSE %3, validation MSE %4. Held out: %5 test samples of %6 (train %7, validation %8). %9.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -771,15 +1015,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Held-out data only, in the layout of the paper&apos;s Table 1. Nothing is written to the device before this page passes.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>no correction</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>chosen correction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -799,19 +1035,100 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The held-out heading error is outside the limits. Write it to the device anyway? The report will say so.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 chosen correction &lt;b&gt;%2&lt;/b&gt;: held-out RMS %3 deg (limit %4), max %5 deg (limit %6); without correction RMS %7 deg, max %8 deg.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;PASS&lt;/b&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;FAIL&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deviation table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dev. table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The correction is chosen on the validation blocks and judged on the separate test blocks. Nothing is written to the device before this page passes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validation RMS
+(chooses)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>test RMS
+(judges)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>test max
+|error|</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chosen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>heading
+(deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N
+(blocks)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A correction must beat none by</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Held-out test blocks by 30 deg bin of reference heading: 1 s block means of the error (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The held-out heading error is outside the limits or worse than no correction. Write it to the device anyway? The report will say so.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no held-out data in this bin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (chosen)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> chosen: &lt;b&gt;%1&lt;/b&gt;; on the test blocks RMS %2 deg, max %3 deg (limits %4 / %5 deg); no correction RMS %6 deg, max %7 deg.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -903,9 +1220,17 @@
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;Write failed (%1):&lt;/b&gt; %2. The device keeps its previous calibration.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>; the chosen deviation table has no place on the device and goes into the calibration file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; validation chose no heading correction</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
-    <name>magcal::ui::main</name>
+    <name>main</name>
     <message>
         <source>Magnetometer calibration workstation</source>
         <translation type="unfinished"></translation>

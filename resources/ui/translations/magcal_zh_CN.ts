@@ -12,27 +12,27 @@
     <name>magcal::ui::CollectPage</name>
     <message>
         <source>front</source>
-        <translation type="unfinished"></translation>
+        <translation>前端</translation>
     </message>
     <message>
         <source>back</source>
-        <translation type="unfinished"></translation>
+        <translation>后端</translation>
     </message>
     <message>
         <source>right side</source>
-        <translation type="unfinished"></translation>
+        <translation>右侧</translation>
     </message>
     <message>
         <source>left side</source>
-        <translation type="unfinished"></translation>
+        <translation>左侧</translation>
     </message>
     <message>
         <source>bottom</source>
-        <translation type="unfinished"></translation>
+        <translation>底面</translation>
     </message>
     <message>
         <source>top</source>
-        <translation type="unfinished"></translation>
+        <translation>顶面</translation>
     </message>
     <message>
         <source>Finish collection now</source>
@@ -48,43 +48,63 @@
     </message>
     <message>
         <source>Rotate the unit slowly through every orientation. Red regions of the sphere have no samples yet, yellow one, green enough.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS %1.&lt;/b&gt; The %2 samples collected so far are kept; reconnect to go on.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%v of %m samples</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; samples accepted (minimum spacing %2 uT). Start rotating the unit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; samples accepted (spacing %2 uT)&lt;br&gt;coverage %3 % of 100 regions&lt;br&gt;gaps %4 (limit 15 %)&lt;br&gt;variance %5 (limit 4.5 %)&lt;br&gt;wobble %6 (limit 4 %)&lt;br&gt;fit error %7 (limit 5 %)&lt;br&gt;rough |B| %8 uT</source>
-        <translation type="unfinished"></translation>
+        <translation>缓慢地将设备转过所有姿态。球面上红色区域尚无样本，黄色区域只有一个，绿色区域已足够。</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;Coverage target reached.&lt;/b&gt; Press Next to fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;已达到覆盖目标。&lt;/b&gt;按“下一步”进行拟合。</translation>
     </message>
     <message>
         <source>&lt;b&gt;Turn next:&lt;/b&gt; point the unit&apos;s %1 toward the field (north, %2 deg below the horizon); the red regions are missing.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;下一步转向：&lt;/b&gt;将设备的%1指向磁场方向（北方，水平面以下 %2 度）；红色区域尚缺样本。</translation>
     </message>
     <message>
         <source>Every region has samples; keep rotating until %1 samples are accepted.</source>
-        <translation type="unfinished"></translation>
+        <translation>所有区域都已有样本；请继续旋转，直到接受 %1 个样本。</translation>
     </message>
     <message>
         <source>Too few samples</source>
-        <translation type="unfinished"></translation>
+        <translation>样本太少</translation>
     </message>
     <message>
         <source>At least 40 samples are needed for any fit; %1 so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>任何拟合都至少需要 40 个样本；目前只有 %1 个。</translation>
+    </message>
+    <message>
+        <source>%p % of the target count</source>
+        <translation>已达目标数量的 %p %</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>断开连接</translation>
+    </message>
+    <message>
+        <source>closed (not connected)</source>
+        <translation>已关闭（未连接）</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS %1 at %2, %3 samples kept.&lt;/b&gt; Reconnect to go on; the count continues from %3.</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS 于 %2 %1，已保留 %3 个样本。&lt;/b&gt;重新连接后继续；计数从 %3 接着累计。</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;AHRS reconnected at %1; collection resumed at %2 samples.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#2ca02c&apos;&gt;AHRS 已于 %1 重新连接；采集从 %2 个样本处继续。&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>AHRS: %1</source>
+        <translation>AHRS：%1</translation>
+    </message>
+    <message>
+        <source>AHRS: </source>
+        <translation>AHRS：</translation>
+    </message>
+    <message>
+        <source>Accepted &lt;b&gt;%1&lt;/b&gt; spaced samples (target %2, minimum spacing %3 uT). Start rotating the unit.</source>
+        <translation>已接受 &lt;b&gt;%1&lt;/b&gt; 个间隔样本（目标 %2，最小间隔 %3 uT）。请开始旋转设备。</translation>
+    </message>
+    <message>
+        <source>Accepted &lt;b&gt;%1&lt;/b&gt; spaced samples (target %2) - coverage &lt;b&gt;%3 %&lt;/b&gt; of regions, gaps %4 (limit %5 %)&lt;br&gt;&lt;small&gt;spacing %6 uT; variance %7 (limit 4.5 %), wobble %8 (limit 4 %), fit error %9 (limit 5 %), rough |B| %10 uT&lt;/small&gt;</source>
+        <translation>已接受 &lt;b&gt;%1&lt;/b&gt; 个间隔样本（目标 %2）- 区域覆盖率 &lt;b&gt;%3 %&lt;/b&gt;，空缺 %4（限值 %5 %）&lt;br&gt;&lt;small&gt;间隔 %6 uT；方差 %7（限值 4.5 %），摆动 %8（限值 4 %），拟合误差 %9（限值 5 %），粗估 |B| %10 uT&lt;/small&gt;</translation>
     </message>
 </context>
 <context>
@@ -103,7 +123,7 @@
     </message>
     <message>
         <source>Choose the AHRS to calibrate and the reference IMU. Both must deliver data before the wizard goes on.</source>
-        <translation type="unfinished"></translation>
+        <translation>选择待校准的 AHRS 和参考 IMU。两者都有数据后向导才能继续。</translation>
     </message>
     <message>
         <source>Use the simulated devices</source>
@@ -111,7 +131,7 @@
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>AHRS</source>
@@ -123,11 +143,11 @@
     </message>
     <message>
         <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;Both devices deliver data. Press Next.&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;span style=&apos;color:#2ca02c&apos;&gt;两台设备都有数据。请按“下一步”。&lt;/span&gt;</translation>
     </message>
     <message>
         <source>&lt;span style=&apos;color:#d62728&apos;&gt;Cannot go on: %1.&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;span style=&apos;color:#d62728&apos;&gt;无法继续：%1。&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -162,19 +182,19 @@
     </message>
     <message>
         <source>MAHRS (own binary)</source>
-        <translation type="unfinished"></translation>
+        <translation>MAHRS（自有二进制协议）</translation>
     </message>
     <message>
         <source>Xsens MT (MTData2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Xsens MT（MTData2）</translation>
     </message>
     <message>
         <source>MotionCal / Adafruit (Raw:)</source>
-        <translation type="unfinished"></translation>
+        <translation>MotionCal / Adafruit（Raw:）</translation>
     </message>
     <message>
         <source>NMEA 0183 (HDT/HDG)</source>
-        <translation type="unfinished"></translation>
+        <translation>NMEA 0183（HDT/HDG）</translation>
     </message>
     <message>
         <source>List serial ports again</source>
@@ -214,11 +234,18 @@
     </message>
     <message>
         <source>%1 Hz, %2 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Hz，%2 个样本</translation>
     </message>
     <message>
         <source>%1 checksum, %2 lost frames</source>
-        <translation type="unfinished"></translation>
+        <translation>校验和错误 %1，丢帧 %2</translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::DeviceSession</name>
+    <message>
+        <source>not in the recording</source>
+        <translation>不在记录中</translation>
     </message>
 </context>
 <context>
@@ -229,11 +256,11 @@
     </message>
     <message>
         <source>Save the calibration file and the session, and export the report.</source>
-        <translation type="unfinished"></translation>
+        <translation>保存校准文件和会话，并导出报告。</translation>
     </message>
     <message>
         <source>Save calibration, session and report (HTML, PDF, JSON)...</source>
-        <translation type="unfinished"></translation>
+        <translation>保存校准、会话和报告（HTML、PDF、JSON）...</translation>
     </message>
     <message>
         <source>Operator</source>
@@ -245,47 +272,48 @@
     </message>
     <message>
         <source>Folder for the calibration and the report</source>
-        <translation type="unfinished"></translation>
+        <translation>校准和报告的保存文件夹</translation>
     </message>
     <message>
         <source>Saving failed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fit: %1. Heading validation: %2%3. Write-back: %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>保存失败</translation>
     </message>
     <message>
         <source>pass</source>
-        <translation type="unfinished"></translation>
+        <translation>通过</translation>
     </message>
     <message>
         <source>fail</source>
-        <translation type="unfinished"></translation>
+        <translation>未通过</translation>
     </message>
     <message>
         <source> (overridden)</source>
-        <translation type="unfinished"></translation>
+        <translation>（已强制放行）</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;written and verified&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;已写入并验证&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;not written&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;未写入&lt;/b&gt;</translation>
     </message>
     <message>
         <source>Saved:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已保存：
+%1</translation>
+    </message>
+    <message>
+        <source>Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.</source>
+        <translation>拟合：%1。航向验证：%2（校正方法：%5）%3。写回：%4。</translation>
     </message>
 </context>
 <context>
     <name>magcal::ui::FitPage</name>
     <message>
         <source>Residuals |W(m - b)| - R</source>
-        <translation type="unfinished"></translation>
+        <translation>残差 |W(m - b)| - R</translation>
     </message>
     <message>
         <source>sample</source>
@@ -293,7 +321,7 @@
     </message>
     <message>
         <source>residual (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>残差 (uT)</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -305,7 +333,7 @@
     </message>
     <message>
         <source>Continue although the verdict failed (recorded in the report)</source>
-        <translation type="unfinished"></translation>
+        <translation>判定未通过仍继续（将记入报告）</translation>
     </message>
     <message>
         <source>Show calibrated samples on their sphere</source>
@@ -317,7 +345,7 @@
     </message>
     <message>
         <source>The automatic model choice by cross-validation, refined by a maximum-likelihood fit; the ellipsoid is drawn over the raw samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>通过交叉验证自动选择模型，再用最大似然拟合精化；椭球绘制在原始样本之上。</translation>
     </message>
     <message>
         <source>residual</source>
@@ -329,11 +357,11 @@
     </message>
     <message>
         <source>held-out RMS (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>留出数据均方根 (uT)</translation>
     </message>
     <message>
         <source>train RMS (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>训练均方根 (uT)</translation>
     </message>
     <message>
         <source>chosen</source>
@@ -341,11 +369,11 @@
     </message>
     <message>
         <source>Fitting %1 samples in the background...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在后台拟合 %1 个样本...</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;Fit failed:&lt;/b&gt; %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;拟合失败：&lt;/b&gt;%1</translation>
     </message>
     <message>
         <source>yes</source>
@@ -353,19 +381,19 @@
     </message>
     <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;PASS&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;通过&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;FAIL&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;未通过&lt;/b&gt;</translation>
     </message>
     <message>
         <source> model %1, residual RMS %2 uT (%3 %), |B| %4 uT, predicted heading error %5 deg (1 sigma)</source>
-        <translation type="unfinished"></translation>
+        <translation> 模型 %1，残差均方根 %2 uT（%3 %），|B| %4 uT，预测航向误差 %5 度（1 sigma）</translation>
     </message>
     <message>
         <source>&lt;br&gt;&lt;span style=&apos;color:#b07000&apos;&gt;warning: collection was finished before the coverage target&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;br&gt;&lt;span style=&apos;color:#b07000&apos;&gt;警告：采集在达到覆盖目标之前被结束&lt;/span&gt;</translation>
     </message>
 </context>
 <context>
@@ -376,7 +404,7 @@
     </message>
     <message>
         <source>Heading while recording</source>
-        <translation type="unfinished"></translation>
+        <translation>记录期间的航向</translation>
     </message>
     <message>
         <source>time (s)</source>
@@ -391,10 +419,6 @@
         <translation>4. 航向数据</translation>
     </message>
     <message>
-        <source>Record the AHRS and the reference together while the unit turns through every heading: walk with 90 deg turns, or step a turntable.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Walk with turns</source>
         <translation>带转弯的步行</translation>
     </message>
@@ -404,11 +428,11 @@
     </message>
     <message>
         <source>samples</source>
-        <translation type="unfinished"></translation>
+        <translation>样本</translation>
     </message>
     <message>
         <source>AHRS (calibrated, magnetic)</source>
-        <translation type="unfinished"></translation>
+        <translation>AHRS（校准后，磁航向）</translation>
     </message>
     <message>
         <source>reference</source>
@@ -420,19 +444,19 @@
     </message>
     <message>
         <source>Heading-bin coverage (reference heading, 30 deg bins):</source>
-        <translation type="unfinished"></translation>
+        <translation>航向区间覆盖（参考航向，每 30 度一个区间）：</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;Cannot use this recording:&lt;/b&gt; %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;无法使用此记录：&lt;/b&gt;%1</translation>
     </message>
     <message>
         <source>&lt;b&gt;%1 s recorded&lt;/b&gt;, %2 AHRS and %3 reference samples. Time offset between the streams: %4 ms (correlation %5, confidence %6%7).</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;已记录 %1 s&lt;/b&gt;，AHRS 样本 %2 个，参考样本 %3 个。两数据流的时间偏移：%4 ms（相关系数 %5，置信度 %6%7）。</translation>
     </message>
     <message>
         <source>, not valid: no offset applied</source>
-        <translation type="unfinished"></translation>
+        <translation>，无效：未应用偏移</translation>
     </message>
     <message>
         <source>Stop recording</source>
@@ -440,11 +464,11 @@
     </message>
     <message>
         <source>%v of %m s</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m s</translation>
     </message>
     <message>
         <source>Recording... turn through every heading.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在记录... 请转过所有航向。</translation>
     </message>
     <message>
         <source>Record again</source>
@@ -452,7 +476,11 @@
     </message>
     <message>
         <source>Aligning the streams and running the attitude filter...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在对齐数据流并运行姿态滤波器...</translation>
+    </message>
+    <message>
+        <source>Record the AHRS and the reference together while the unit turns through every heading: step a turntable through 30 deg steps, or walk with 90 deg turns (then turn through the headings between them too).</source>
+        <translation>在设备转过所有航向的同时同步记录 AHRS 和参考设备：以 30 度步进转动转台，或步行并做 90 度转弯（之后也要转过其间的航向）。</translation>
     </message>
 </context>
 <context>
@@ -535,7 +563,7 @@
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>n</source>
@@ -551,7 +579,7 @@
     </message>
     <message>
         <source>Heading error binned by reference heading (bin centres)</source>
-        <translation type="unfinished"></translation>
+        <translation>按参考航向分区间的航向误差（区间中心）</translation>
     </message>
     <message>
         <source>Statistics window</source>
@@ -559,15 +587,103 @@
     </message>
     <message>
         <source>none (identity)</source>
-        <translation type="unfinished"></translation>
+        <translation>无（恒等）</translation>
     </message>
     <message>
         <source>Calibration: %1. Hard iron (%2, %3, %4) %5, R = %6 %5</source>
-        <translation type="unfinished"></translation>
+        <translation>校准：%1。硬铁 (%2, %3, %4) %5，R = %6 %5</translation>
     </message>
     <message>
         <source>&lt;b&gt;Heading error over the last %1 s&lt;/b&gt;: mean %2 deg, RMS %3 deg, max %4 deg (%5 paired samples)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;最近 %1 s 的航向误差&lt;/b&gt;：均值 %2 度，均方根 %3 度，最大 %4 度（%5 个配对样本）</translation>
+    </message>
+    <message>
+        <source>Record...</source>
+        <translation>记录...</translation>
+    </message>
+    <message>
+        <source>Record both raw streams into a crash-safe recording file</source>
+        <translation>将两路原始数据流记录到防崩溃的记录文件中</translation>
+    </message>
+    <message>
+        <source>Replay...</source>
+        <translation>回放...</translation>
+    </message>
+    <message>
+        <source>Play a recording back into the dashboard instead of the devices</source>
+        <translation>用记录文件代替设备回放到仪表板</translation>
+    </message>
+    <message>
+        <source>real time</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <source>4x</source>
+        <translation>4 倍速</translation>
+    </message>
+    <message>
+        <source>16x</source>
+        <translation>16 倍速</translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>尽可能快</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>回放速度</translation>
+    </message>
+    <message>
+        <source>Recorded &lt;b&gt;%1&lt;/b&gt;: AHRS %2 samples, reference %3 samples (%4 s)</source>
+        <translation>已记录 &lt;b&gt;%1&lt;/b&gt;：AHRS %2 个样本，参考 %3 个样本（%4 s）</translation>
+    </message>
+    <message>
+        <source>Recording %1 cannot be read back: %2</source>
+        <translation>记录 %1 无法读回：%2</translation>
+    </message>
+    <message>
+        <source>Stop recording</source>
+        <translation>停止记录</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;&amp;#9679; Recording&lt;/b&gt; to &lt;b&gt;%1&lt;/b&gt;: AHRS %2, reference %3 samples</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;&amp;#9679; 正在记录&lt;/b&gt;到 &lt;b&gt;%1&lt;/b&gt;：AHRS %2 个，参考 %3 个样本</translation>
+    </message>
+    <message>
+        <source>Replay of &lt;b&gt;%1&lt;/b&gt; finished: AHRS %2, reference %3 samples</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; 回放完毕：AHRS %2 个，参考 %3 个样本</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#1f77b4&apos;&gt;&amp;#9654; Replaying&lt;/b&gt; &lt;b&gt;%1&lt;/b&gt;: AHRS %2, reference %3 samples</source>
+        <translation>&lt;b style=&apos;color:#1f77b4&apos;&gt;&amp;#9654; 正在回放&lt;/b&gt; &lt;b&gt;%1&lt;/b&gt;：AHRS %2 个，参考 %3 个样本</translation>
+    </message>
+    <message>
+        <source>Not recording</source>
+        <translation>未在记录</translation>
+    </message>
+    <message>
+        <source>Record both streams to</source>
+        <translation>将两路数据流记录到</translation>
+    </message>
+    <message>
+        <source>MagCal recordings (*.magrec)</source>
+        <translation>MagCal 记录文件 (*.magrec)</translation>
+    </message>
+    <message>
+        <source>Cannot record</source>
+        <translation>无法记录</translation>
+    </message>
+    <message>
+        <source>Replay a recording</source>
+        <translation>回放记录</translation>
+    </message>
+    <message>
+        <source>MagCal recordings (*.magrec);;All files (*)</source>
+        <translation>MagCal 记录文件 (*.magrec);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Cannot replay</source>
+        <translation>无法回放</translation>
     </message>
 </context>
 <context>
@@ -590,7 +706,7 @@
     </message>
     <message>
         <source>%1 lost: samples so far are kept; press Connect to reconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 连接丢失：已采集的样本均保留；按“连接”重新连接</translation>
     </message>
     <message>
         <source>AHRS</source>
@@ -602,23 +718,15 @@
     </message>
     <message>
         <source>Ready. Choose devices on the left, or Tools &gt; Calibration wizard.</source>
-        <translation type="unfinished"></translation>
+        <translation>就绪。请在左侧选择设备，或使用 工具 &gt; 校准向导。</translation>
     </message>
     <message>
         <source>Demo: simulated AHRS and reference IMU. Tools &gt; Calibration wizard (Ctrl+W) walks through a calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>演示：模拟的 AHRS 和参考 IMU。工具 &gt; 校准向导 (Ctrl+W) 可完整演示一次校准。</translation>
     </message>
     <message>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
-    </message>
-    <message>
-        <source>&amp;Open calibration...</source>
-        <translation>打开校准文件(&amp;O)...</translation>
-    </message>
-    <message>
-        <source>&amp;Save calibration...</source>
-        <translation>保存校准文件(&amp;S)...</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -666,7 +774,7 @@
     </message>
     <message>
         <source>from the wizard</source>
-        <translation type="unfinished"></translation>
+        <translation>来自向导</translation>
     </message>
     <message>
         <source>About MagCal Workstation</source>
@@ -674,22 +782,149 @@
     </message>
     <message>
         <source>&lt;b&gt;MagCal Workstation %1&lt;/b&gt;&lt;p&gt;Magnetometer calibration and heading correction for micro-AHRS units: ellipsoid fit with uncertainty, BP network for residual heading error, validation before write-back.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;MagCal 磁力计校准工作站 %1&lt;/b&gt;&lt;p&gt;用于微型 AHRS 的磁力计校准和航向校正：带不确定度的椭球拟合、用于残余航向误差的 BP 神经网络、写回前的验证。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Open session...</source>
+        <translation>打开会话(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>&amp;Save session...</source>
+        <translation>保存会话(&amp;S)...</translation>
+    </message>
+    <message>
+        <source>Open &amp;calibration...</source>
+        <translation>打开校准(&amp;C)...</translation>
+    </message>
+    <message>
+        <source>Save c&amp;alibration...</source>
+        <translation>保存校准(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>Session saved to %1 (%2 samples, %3)</source>
+        <translation>会话已保存到 %1（%2 个样本，%3）</translation>
+    </message>
+    <message>
+        <source>with calibration</source>
+        <translation>含校准</translation>
+    </message>
+    <message>
+        <source>no calibration yet</source>
+        <translation>尚无校准</translation>
+    </message>
+    <message>
+        <source>session %1</source>
+        <translation>会话 %1</translation>
+    </message>
+    <message>
+        <source>Session %1: %2 samples, %3 heading samples%4. Tools &gt; Calibration wizard continues from the fit.</source>
+        <translation>会话 %1：%2 个样本，%3 个航向样本%4。工具 &gt; 校准向导 将从拟合步骤继续。</translation>
+    </message>
+    <message>
+        <source>, calibration applied</source>
+        <translation>，已应用校准</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <source>MagCal sessions (*.json);;All files (*)</source>
+        <translation>MagCal 会话 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open the session</source>
+        <translation>无法打开会话</translation>
+    </message>
+    <message>
+        <source>Nothing was changed.
+
+%1</source>
+        <translation>未做任何更改。
+
+%1</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>保存会话</translation>
+    </message>
+    <message>
+        <source>MagCal sessions (*.json)</source>
+        <translation>MagCal 会话 (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save the session</source>
+        <translation>无法保存会话</translation>
+    </message>
+    <message>
+        <source>Open calibration</source>
+        <translation>打开校准</translation>
+    </message>
+    <message>
+        <source>Calibration files (*.json)</source>
+        <translation>校准文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Calibration %1 applied to the live view</source>
+        <translation>校准 %1 已应用到实时视图</translation>
+    </message>
+    <message>
+        <source>Cannot open the calibration</source>
+        <translation>无法打开校准</translation>
+    </message>
+    <message>
+        <source>Save calibration</source>
+        <translation>保存校准</translation>
+    </message>
+    <message>
+        <source>Cannot save the calibration</source>
+        <translation>无法保存校准</translation>
+    </message>
+    <message>
+        <source>Preferences saved; a new language applies to windows opened from now on.</source>
+        <translation>首选项已保存；新的语言将应用于此后打开的窗口。</translation>
+    </message>
+    <message>
+        <source>World magnetic model unavailable: %1</source>
+        <translation>世界地磁模型不可用：%1</translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source> deg</source>
+        <translation> 度</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Site latitude</source>
+        <translation>站点纬度</translation>
+    </message>
+    <message>
+        <source>Site longitude</source>
+        <translation>站点经度</translation>
+    </message>
+    <message>
+        <source>Site altitude</source>
+        <translation>站点海拔</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>语言</translation>
     </message>
 </context>
 <context>
     <name>magcal::ui::TrainPage</name>
     <message>
-        <source>Training loss (mean squared correction error)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>epoch</source>
         <translation>轮次</translation>
-    </message>
-    <message>
-        <source>MSE (deg^2)</source>
-        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -704,10 +939,6 @@
         <translation>5. 训练</translation>
     </message>
     <message>
-        <source>A BP network learns the heading error the ellipsoid fit leaves; it is compared with the deviation table and with no correction on held-out time blocks.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>training</source>
         <translation>训练集</translation>
     </message>
@@ -720,39 +951,55 @@
         <translation>方法</translation>
     </message>
     <message>
-        <source>held-out RMS (deg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>held-out max |error| (deg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>per-sample RMS (deg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>epoch %v of at most %m</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %v 轮，最多 %m 轮</translation>
     </message>
     <message>
         <source>Training in the background...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在后台训练...</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;Training stopped:&lt;/b&gt; %1. Press &quot;Train again&quot; to retry.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;训练已停止：&lt;/b&gt;%1。按“重新训练”重试。</translation>
     </message>
     <message>
-        <source>Trained %1 epochs (%2): training MSE %3, validation MSE %4 deg^2. Held out: %5 test samples of %6 (train %7, validation %8).</source>
-        <translation type="unfinished"></translation>
+        <source>Training loss (correction MSE relative to the uncorrected error)</source>
+        <translation>训练损失（校正后均方误差相对未校正误差）</translation>
+    </message>
+    <message>
+        <source>relative MSE (1 = uncorrected)</source>
+        <translation>相对均方误差（1 = 未校正）</translation>
+    </message>
+    <message>
+        <source>A BP network learns the heading error the ellipsoid fit leaves; it is compared with the deviation table and with no correction on held-out time blocks (validation blocks choose, test blocks judge).</source>
+        <translation>BP 神经网络学习椭球拟合后残留的航向误差；在留出的时间块上与偏差表及无校正进行比较（验证块用于选择，测试块用于评判）。</translation>
+    </message>
+    <message>
+        <source>validation RMS (deg)</source>
+        <translation>验证均方根 (度)</translation>
+    </message>
+    <message>
+        <source>test RMS (deg)</source>
+        <translation>测试均方根 (度)</translation>
+    </message>
+    <message>
+        <source>test max |error| (deg)</source>
+        <translation>测试最大 |误差| (度)</translation>
+    </message>
+    <message>
+        <source>test per-sample RMS (deg)</source>
+        <translation>测试逐样本均方根 (度)</translation>
+    </message>
+    <message>
+        <source>Trained %1 epochs (%2): relative training MSE %3, validation MSE %4. Held out: %5 test samples of %6 (train %7, validation %8). %9.</source>
+        <translation>已训练 %1 轮（%2）：相对训练均方误差 %3，验证均方误差 %4。留出：%6 个样本中的 %5 个测试样本（训练 %7，验证 %8）。%9。</translation>
     </message>
 </context>
 <context>
     <name>magcal::ui::ValidatePage</name>
     <message>
         <source>Held-out heading error against reference heading</source>
-        <translation type="unfinished"></translation>
+        <translation>留出数据的航向误差随参考航向变化</translation>
     </message>
     <message>
         <source>reference heading (deg)</source>
@@ -764,55 +1011,133 @@
     </message>
     <message>
         <source>Write although validation failed (needs confirmation, recorded in the report)</source>
-        <translation type="unfinished"></translation>
+        <translation>验证未通过仍写入（需要确认，并记入报告）</translation>
     </message>
     <message>
         <source>6. Validate</source>
         <translation>6. 验证</translation>
     </message>
     <message>
-        <source>Held-out data only, in the layout of the paper&apos;s Table 1. Nothing is written to the device before this page passes.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>no correction</source>
         <translation>无校正</translation>
     </message>
     <message>
-        <source>chosen correction</source>
-        <translation>选用的校正</translation>
-    </message>
-    <message>
         <source> deg</source>
-        <translation type="unfinished"></translation>
+        <translation> 度</translation>
     </message>
     <message>
         <source>Limit, RMS of 1 s block means</source>
-        <translation type="unfinished"></translation>
+        <translation>限值：1 s 块均值的均方根</translation>
     </message>
     <message>
         <source>Limit, max |error| of block means</source>
-        <translation type="unfinished"></translation>
+        <translation>限值：块均值的最大 |误差|</translation>
     </message>
     <message>
         <source>Write a calibration that failed validation?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The held-out heading error is outside the limits. Write it to the device anyway? The report will say so.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 chosen correction &lt;b&gt;%2&lt;/b&gt;: held-out RMS %3 deg (limit %4), max %5 deg (limit %6); without correction RMS %7 deg, max %8 deg.</source>
-        <translation type="unfinished"></translation>
+        <translation>写入未通过验证的校准？</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;PASS&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;通过&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;FAIL&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;未通过&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>deviation table</source>
+        <translation>偏差表</translation>
+    </message>
+    <message>
+        <source>dev. table</source>
+        <translation>偏差表</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>The correction is chosen on the validation blocks and judged on the separate test blocks. Nothing is written to the device before this page passes.</source>
+        <translation>校正方法在验证块上选择，并在独立的测试块上评判。本页通过之前，不会向设备写入任何内容。</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>validation RMS
+(chooses)</source>
+        <translation>验证均方根
+（用于选择）</translation>
+    </message>
+    <message>
+        <source>test RMS
+(judges)</source>
+        <translation>测试均方根
+（用于评判）</translation>
+    </message>
+    <message>
+        <source>test max
+|error|</source>
+        <translation>测试最大
+|误差|</translation>
+    </message>
+    <message>
+        <source>chosen</source>
+        <translation>选用</translation>
+    </message>
+    <message>
+        <source>heading
+(deg)</source>
+        <translation>航向
+(度)</translation>
+    </message>
+    <message>
+        <source>N
+(blocks)</source>
+        <translation>N
+（块数）</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>均值</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>均方根</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <source>A correction must beat none by</source>
+        <translation>校正须比无校正至少好</translation>
+    </message>
+    <message>
+        <source>Held-out test blocks by 30 deg bin of reference heading: 1 s block means of the error (deg)</source>
+        <translation>按参考航向 30 度区间划分的留出测试块：误差的 1 s 块均值（度）</translation>
+    </message>
+    <message>
+        <source>The held-out heading error is outside the limits or worse than no correction. Write it to the device anyway? The report will say so.</source>
+        <translation>留出数据的航向误差超出限值，或比无校正更差。仍要写入设备吗？报告中将注明此事。</translation>
+    </message>
+    <message>
+        <source>no held-out data in this bin</source>
+        <translation>此区间没有留出数据</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source> (chosen)</source>
+        <translation>（选用）</translation>
+    </message>
+    <message>
+        <source> chosen: &lt;b&gt;%1&lt;/b&gt;; on the test blocks RMS %2 deg, max %3 deg (limits %4 / %5 deg); no correction RMS %6 deg, max %7 deg.</source>
+        <translation> 选用：&lt;b&gt;%1&lt;/b&gt;；测试块上均方根 %2 度，最大 %3 度（限值 %4 / %5 度）；无校正时均方根 %6 度，最大 %7 度。</translation>
     </message>
 </context>
 <context>
@@ -827,7 +1152,7 @@
     </message>
     <message>
         <source>Stage the calibration, read it back, compare, then commit. On any failure the device keeps its previous calibration, which is also saved to a file first.</source>
-        <translation type="unfinished"></translation>
+        <translation>先暂存校准、读回并比较，然后再提交。任何一步失败，设备都保留原有校准；原有校准也会事先保存到文件。</translation>
     </message>
     <message>
         <source>written</source>
@@ -843,80 +1168,90 @@
     </message>
     <message>
         <source>hard iron x (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>硬铁 x (uT)</translation>
     </message>
     <message>
         <source>hard iron y (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>硬铁 y (uT)</translation>
     </message>
     <message>
         <source>hard iron z (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>硬铁 z (uT)</translation>
     </message>
     <message>
         <source>soft iron W%1%2</source>
-        <translation type="unfinished"></translation>
+        <translation>软铁 W%1%2</translation>
     </message>
     <message>
         <source>|B| R (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>|B| R (uT)</translation>
     </message>
     <message>
         <source>Ready to write the %1 calibration%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>准备写入 %1 校准%2。</translation>
     </message>
     <message>
         <source> and the heading network</source>
-        <translation type="unfinished"></translation>
+        <translation>以及航向网络</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;Validation has not passed: nothing can be written.&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;验证未通过：不能写入任何内容。&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;The AHRS is not connected.&lt;/b&gt; Reconnect it and write again.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS 未连接。&lt;/b&gt;请重新连接后再写入。</translation>
     </message>
     <message>
         <source>Writing...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在写入...</translation>
     </message>
     <message>
         <source>previous calibration could not be read: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取原有校准：%1
+</translation>
     </message>
     <message>
         <source>previous calibration saved to %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>原有校准已保存到 %1
+</translation>
     </message>
     <message>
         <source>n/a</source>
-        <translation type="unfinished"></translation>
+        <translation>不适用</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;Written and verified.&lt;/b&gt; Active generation %1; the read-back matches what was sent.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;已写入并验证。&lt;/b&gt;当前生效版本 %1；读回值与发送值一致。</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#d62728&apos;&gt;Write failed (%1):&lt;/b&gt; %2. The device keeps its previous calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;写入失败（%1）：&lt;/b&gt;%2。设备保留原有校准。</translation>
+    </message>
+    <message>
+        <source>; the chosen deviation table has no place on the device and goes into the calibration file</source>
+        <translation>；所选偏差表无法存入设备，将写入校准文件</translation>
+    </message>
+    <message>
+        <source>; validation chose no heading correction</source>
+        <translation>；验证选择了不做航向校正</translation>
     </message>
 </context>
 <context>
-    <name>magcal::ui::main</name>
+    <name>main</name>
     <message>
         <source>Magnetometer calibration workstation</source>
-        <translation type="unfinished"></translation>
+        <translation>磁力计校准工作站</translation>
     </message>
     <message>
         <source>Open on the simulated AHRS and reference IMU.</source>
-        <translation type="unfinished"></translation>
+        <translation>使用模拟的 AHRS 和参考 IMU 打开。</translation>
     </message>
     <message>
         <source>User interface language.</source>
-        <translation type="unfinished"></translation>
+        <translation>用户界面语言。</translation>
     </message>
 </context>
 </TS>
