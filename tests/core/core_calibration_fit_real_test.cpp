@@ -183,6 +183,162 @@ TEST(FitReal, DISABLED_BroadTrial32Variants) {
   }
 }
 
+// Nelder-Mead minimum of f from x0 with initial steps `step` (restarted until it stops
+// improving): the oracle below needs no derivatives of the block-mean metric.
+template <typename F>
+Eigen::VectorXd nelderMead(F f, Eigen::VectorXd x0, const Eigen::VectorXd& step) {
+  const long n = x0.size();
+  double previous = HUGE_VAL;
+  for (int restart = 0; restart < 6; ++restart) {
+    std::vector<Eigen::VectorXd> x(static_cast<std::size_t>(n + 1), x0);
+    std::vector<double> v(static_cast<std::size_t>(n + 1));
+    for (long i = 0; i < n; ++i) x[static_cast<std::size_t>(i + 1)](i) += step(i);
+    for (std::size_t i = 0; i < x.size(); ++i) v[i] = f(x[i]);
+    for (int it = 0; it < 200 * n; ++it) {
+      std::vector<std::size_t> order(x.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] < v[b]; });
+      const std::size_t best = order.front(), worst = order.back(),
+                        second = order[order.size() - 2];
+      Eigen::VectorXd centroid = Eigen::VectorXd::Zero(n);
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (i != worst) centroid += x[i] / static_cast<double>(n);
+      const Eigen::VectorXd r = centroid + (centroid - x[worst]);
+      const double fr = f(r);
+      if (fr < v[best]) {
+        const Eigen::VectorXd e = centroid + 2 * (centroid - x[worst]);
+        const double fe = f(e);
+        x[worst] = fe < fr ? e : r;
+        v[worst] = std::min(fe, fr);
+      } else if (fr < v[second]) {
+        x[worst] = r;
+        v[worst] = fr;
+      } else {
+        const Eigen::VectorXd c = centroid + 0.5 * (x[worst] - centroid);
+        const double fc = f(c);
+        if (fc < v[worst]) {
+          x[worst] = c;
+          v[worst] = fc;
+        } else {
+          for (std::size_t i = 0; i < x.size(); ++i)
+            if (i != best) {
+              x[i] = x[best] + 0.5 * (x[i] - x[best]);
+              v[i] = f(x[i]);
+            }
+        }
+      }
+    }
+    const auto best = std::min_element(v.begin(), v.end()) - v.begin();
+    x0 = x[static_cast<std::size_t>(best)];
+    if (previous - v[static_cast<std::size_t>(best)] < 1e-7) break;
+    previous = v[static_cast<std::size_t>(best)];
+  }
+  return x0;
+}
+
+// Calibration of the oracle's parameters: b, then (shape 1) diag scale pinned at trace 3,
+// (2) symmetric cross terms, (3) an antisymmetric (rotation) part: any linear correction.
+Calibration oracleCalibration(const Eigen::VectorXd& p, int shape) {
+  Calibration c;
+  c.hardIron = p.head<3>();
+  if (shape >= 1) c.softIron.diagonal() << 1 + p(3), 1 + p(4), 1 - p(3) - p(4);
+  if (shape >= 2) {
+    c.softIron(0, 1) = c.softIron(1, 0) = p(5);
+    c.softIron(0, 2) = c.softIron(2, 0) = p(6);
+    c.softIron(1, 2) = c.softIron(2, 1) = p(7);
+  }
+  if (shape >= 3) {
+    Eigen::Matrix3d a;
+    a << 0, -p(10), p(9), p(10), 0, -p(8), -p(9), p(8), 0;
+    c.softIron += a;
+  }
+  return c;
+}
+
+template <typename Select>
+Calibration oracle(const testing::ReferencedRecording& rec, Select use, int shape,
+                   const Eigen::Vector3d& start) {
+  const long n = shape == 0 ? 3 : shape == 1 ? 5 : shape == 2 ? 8 : 11;
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(n), step = Eigen::VectorXd::Constant(n, 0.02);
+  x0.head<3>() = start;
+  step.head<3>().setConstant(0.5);
+  const auto f = [&](const Eigen::VectorXd& p) {
+    return headingErrorAgainstReferenceDeg(rec, oracleCalibration(p, shape), use);
+  };
+  return oracleCalibration(nelderMead(f, x0, step), shape);
+}
+
+// Diagnostic, not part of ctest (--gtest_also_run_disabled_tests): the floor of BROAD 32's
+// hard-iron segment. An oracle minimises the metric itself over a constant correction, against
+// the optical reference; the control segment gets an oracle with the same freedom; split halves
+// show how much of the oracle's gain is fitted noise; restricting both segments to slow samples
+// shows whether motion, not the fit, limits the ratio.
+TEST(FitReal, DISABLED_BroadTrial32Floor) {
+  const auto rec = testing::readBroad(kTrial32);
+  const auto gyro = gyroscopeOf(kTrial32);
+  const auto control = [&](std::size_t i) { return rec.time[i] >= 101 && rec.time[i] <= 125; };
+  const auto segment = [&](std::size_t i) { return rec.time[i] >= 40 && rec.time[i] <= 89; };
+  const double reference = headingErrorAgainstReferenceDeg(rec, Calibration{}, control);
+  const Selection s = select(rec, gyro, segment);
+  const FitResult plain = fitCalibration(s.mag);
+  const FitResult withGyro = fitCalibration(s.mag, s.withGyro());
+  std::printf("control raw %.3f deg; auto %.3fx, auto with gyroscope %.3fx\n", reference,
+              headingErrorAgainstReferenceDeg(rec, plain.calibration, segment) / reference,
+              headingErrorAgainstReferenceDeg(rec, withGyro.calibration, segment) / reference);
+  const char* names[] = {"hard iron only", "+ diag", "+ symmetric full", "+ rotation (any W)"};
+  Calibration oracleB;
+  for (int shape = 0; shape < 4; ++shape) {
+    const Calibration o = oracle(rec, segment, shape, plain.calibration.hardIron);
+    const Calibration oc = oracle(rec, control, shape, Eigen::Vector3d::Zero());
+    if (shape == 0) oracleB = o;
+    const double h = headingErrorAgainstReferenceDeg(rec, o, segment);
+    const double hc = headingErrorAgainstReferenceDeg(rec, oc, control);
+    std::printf(
+        "oracle %-18s: %.3f deg = %.3fx the raw control; control's own oracle %.3f, ratio of "
+        "oracles %.3f; b (%.2f, %.2f, %.2f)\n",
+        names[shape], h, h / reference, hc, h / hc, o.hardIron.x(), o.hardIron.y(), o.hardIron.z());
+  }
+  // Split halves: b from one half's oracle applied to the other half.
+  const auto first = [&](std::size_t i) { return segment(i) && rec.time[i] < 64.5; };
+  const auto second = [&](std::size_t i) { return segment(i) && rec.time[i] >= 64.5; };
+  const Calibration o1 = oracle(rec, first, 0, plain.calibration.hardIron);
+  const Calibration o2 = oracle(rec, second, 0, plain.calibration.hardIron);
+  const double a = headingErrorAgainstReferenceDeg(rec, o2, first);
+  const double b = headingErrorAgainstReferenceDeg(rec, o1, second);
+  const auto halves = [&](const Calibration& c1, const Calibration& c2) {
+    const double h1 = headingErrorAgainstReferenceDeg(rec, c1, first);
+    const double h2 = headingErrorAgainstReferenceDeg(rec, c2, second);
+    return std::sqrt(0.5 * (h1 * h1 + h2 * h2)) / reference;
+  };
+  std::printf(
+      "halves 40-64.5 / 64.5-89 s: oracle b in-sample %.3fx, each half with the other half's "
+      "oracle b %.3fx (%.3f / %.3f deg); auto %.3fx, with gyroscope %.3fx\n",
+      halves(o1, o2), std::sqrt(0.5 * (a * a + b * b)) / reference, a, b,
+      halves(plain.calibration, plain.calibration),
+      halves(withGyro.calibration, withGyro.calibration));
+  // Same motion: both segments restricted to samples below a rotation rate.
+  for (const double limit : {90.0, 120.0, 150.0, 200.0, 1e9}) {
+    const auto slow = [&](std::size_t i) { return gyro[i].norm() * 180 / M_PI < limit; };
+    const auto segmentSlow = [&](std::size_t i) { return segment(i) && slow(i); };
+    const auto controlSlow = [&](std::size_t i) { return control(i) && slow(i); };
+    const double c = headingErrorAgainstReferenceDeg(rec, Calibration{}, controlSlow);
+    std::printf(
+        "rate < %4.0f deg/s: control %.3f deg; auto %.3fx, with gyroscope %.3fx, oracle b "
+        "%.3fx\n",
+        limit, c, headingErrorAgainstReferenceDeg(rec, plain.calibration, segmentSlow) / c,
+        headingErrorAgainstReferenceDeg(rec, withGyro.calibration, segmentSlow) / c,
+        headingErrorAgainstReferenceDeg(rec, oracleB, segmentSlow) / c);
+  }
+  std::vector<double> rs, rc;
+  for (std::size_t i = 0; i < rec.time.size(); ++i)
+    if (segment(i) || control(i)) (segment(i) ? rs : rc).push_back(gyro[i].norm() * 180 / M_PI);
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("median rate: segment %.0f deg/s, control %.0f deg/s\n", median(rs), median(rc));
+}
+
 TEST(FitReal, CkExplorerEllipsoidAxisRatio) {
   const auto t = testing::readCsv(kData + "/ck-explorer/acc_mag_log.csv");
   FitOptions o;
