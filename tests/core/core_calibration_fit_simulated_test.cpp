@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,8 @@
 
 #include "core/calibration/fit.h"
 #include "core/common/input_error.h"
+#include "core/io/magnetometer_reader.h"
+#include "core/io/table.h"
 #include "core/simulation/calibration_scenario.h"
 
 namespace magcal {
@@ -227,6 +230,38 @@ TEST(FitSimulated, LimitedTiltDipFitReportsAlignmentAndSurvivesDynamicAccelerati
       clean, shaken, downweighted);
   EXPECT_LT(shaken, 1.15 * clean);
   EXPECT_GT(downweighted, 10 * 52);  // of the 10 x 65 jerked samples
+}
+
+// x-io Fusion (never turned over, accelerometer recorded): how constant is the dip angle under
+// the magnetometer-only result and under the joint dip fit?
+TEST(FitSimulated, DISABLED_XioFusionDipConsistency) {
+  const std::string path = std::string(MAGCAL_TEST_DATA_DIR) + "/xio-fusion/sensor_data.csv";
+  const auto data = io::parseMagnetometer(io::readTextFile(path), path);
+  FitOptions fo;
+  const FitResult plain = fitCalibration(data.mag, fo);
+  fo.accelerometer = data.acc;
+  const FitResult dip = fitCalibration(data.mag, fo);
+  auto spread = [&](const Calibration& c, const Eigen::Matrix3d& q) {
+    std::vector<double> d;
+    for (std::size_t i = 0; i < data.mag.size(); ++i)
+      d.push_back(
+          std::asin(std::clamp(
+              (q * c.apply(data.mag[i])).normalized().dot(-data.acc[i].normalized()), -1.0, 1.0)) *
+          57.29578);
+    std::vector<double> a = d;
+    std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+    const double med = a[a.size() / 2];
+    for (auto& x : a) x = std::abs(x - med);
+    std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+    return std::pair<double, double>(med, 1.4826 * a[a.size() / 2]);
+  };
+  const auto p = spread(plain.calibration, Eigen::Matrix3d::Identity());
+  const auto d = spread(dip.calibration, dip.accelerometerAlignment.rotation);
+  const auto d0 = spread(dip.calibration, Eigen::Matrix3d::Identity());
+  std::printf(
+      "x-io: %s dip median %.2f, MAD-sigma %.2f deg; joint dip fit %.2f, %.2f (without Q "
+      "%.2f, %.2f)\n",
+      toString(plain.model).c_str(), p.first, p.second, d.first, d.second, d0.first, d0.second);
 }
 
 TEST(FitSimulated, DISABLED_LimitedTiltDipPerSeed) {
