@@ -7,6 +7,7 @@
 #include "app/magcal/arguments.h"
 #include "app/magcal/command_registry.h"
 #include "app/magcal/commands/cli_support.h"
+#include "app/magcal/commands/fit_gyro.h"
 #include "core/calibration/fit.h"
 #include "core/io/calibration_file.h"
 #include "core/io/magnetometer_reader.h"
@@ -62,6 +63,9 @@ int runFit(const std::vector<std::string>& argv) {
   bool accUsable = data.acc.size() == data.mag.size();
   for (const auto& a : data.acc) accUsable = accUsable && a.allFinite();
   if (accUsable) options.accelerometer = data.acc;
+  const GyroColumns gyro = gyroColumnsOf(data);
+  options.gyroscope = gyro.gyro;
+  options.time = gyro.time;
 
   io::CalibrationFile file;
   file.fit = fitCalibration(data.mag, options);
@@ -93,6 +97,7 @@ int runFit(const std::vector<std::string>& argv) {
     if (expected->dateOutsideModel)
       notes.push_back(expected->date + " is outside WMM2025's validity (2025 to 2030)");
   }
+  if (!gyro.note.empty()) notes.push_back(gyro.note);
   for (const auto& n : notes) file.fit.verdict.warnings.push_back(n);
   const std::string report = file.fit.report();  // in input units, before the output scaling
   scaleOutput(file.fit, scale);
