@@ -70,18 +70,19 @@ Prepared prepare(const std::vector<Eigen::Vector3d>& acc) {
   return p;
 }
 
-// Adds one residual; returns its robust weight.
-inline double addRow(Normal& ne, const Vec& j, double r, double var, double sw, const Noise& nz) {
+// Cost of one residual; returns its robust weight (IRLS).
+inline double weigh(Normal& ne, double r, double var, double sw, const Noise& nz) {
   const double c2 = nz.cauchy * nz.cauchy * var, t2 = r * r / c2;
-  const double w = 1.0 / (1.0 + t2);
   ne.cost += sw * 0.5 * c2 * std::log1p(t2) / var;
-  const double ws = sw * w / var;
-  for (int a = 0; a < P; ++a) {
-    const double wa = ws * j(a);
-    for (int b = 0; b <= a; ++b) ne.h(a, b) += wa * j(b);
+  return 1.0 / (1.0 + t2);
+}
+
+// h += a jv jv^T + b jh jh^T on the lower triangle in one sweep (jv(3) = jh(12) = 0).
+inline void rankTwo(Normal& ne, const Vec& jv, double a, const Vec& jh, double b) {
+  for (int i = 0; i < P; ++i) {
+    const double av = a * jv(i), bh = b * jh(i);
+    for (int k = 0; k <= i; ++k) ne.h(i, k) += av * jv(k) + bh * jh(k);
   }
-  ne.g.noalias() += (ws * r) * j;
-  return w;
 }
 
 Normal accumulate(const std::vector<Eigen::Vector3d>& samples, const Prepared& prep, const State& s,
@@ -118,15 +119,20 @@ Normal accumulate(const std::vector<Eigen::Vector3d>& samples, const Prepared& p
       j.segment<3>(9) = c.cross(p);  // p . (dr x c) = dr . (c x p)
       j(12) = 0;
     };
-    Vec jv, jh;
+    Vec jv, jh = Vec::Zero();
     row(n, jv);
     jv(12) = -1.0;
-    const double wv = addRow(ne, jv, rv, varV, sw, nz) * nz.v2 / varV;
+    const double robustV = weigh(ne, rv, varV, sw, nz);
+    const double av = sw * robustV / varV;
+    double bh = 0.0;
     if (hl > 1e-9 * (hLen + std::abs(s.d))) {
       row(ch / hl, jh);
       jh(3) = -1.0;
-      addRow(ne, jh, rh, varH, sw, nz);
+      bh = sw * weigh(ne, rh, varH, sw, nz) / varH;
     }
+    rankTwo(ne, jv, av, jh, bh);
+    ne.g.noalias() += (av * rv) * jv + (bh * rh) * jh;
+    const double wv = robustV * nz.v2 / varV;
     const double rr = c.norm() - std::hypot(hLen, s.d);
     ne.ssRadial += rr * rr;
     if (wv < 0.5) ++ne.downweighted;
