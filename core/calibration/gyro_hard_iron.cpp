@@ -41,7 +41,21 @@ class Problem {
   /// the formal residual covariance would be too small).
   [[nodiscard]] Normal normalAt(double lag, const Eigen::Vector3d* b = nullptr,
                                 Eigen::Matrix3d* scores = nullptr, int blocks = 20) const {
-    constexpr int kSteps = 4;  // sub-steps per sample interval (midpoint rule)
+    constexpr int kSteps = 2;  // sub-steps per sample interval (midpoint rule)
+    // Rotation of every sample interval once; each span multiplies its intervals' rotations.
+    std::vector<Eigen::Matrix3d> steps(time_.size(), Eigen::Matrix3d::Identity());
+    std::vector<bool> valid(time_.size(), true);
+    for (std::size_t j = 0; j + 1 < time_.size(); ++j) {
+      const double h = (time_[j + 1] - time_[j]) / kSteps;
+      for (int s = 0; s < kSteps && valid[j]; ++s) {
+        const auto w = gyroAt(j, time_[j] + (s + 0.5) * h + lag);
+        valid[j] = w.has_value();
+        const double angle = valid[j] ? w->norm() * h : 0.0;
+        // The body-frame field turns by -omega dt.
+        if (angle > 0)
+          steps[j] = Eigen::AngleAxisd(-angle, *w / w->norm()).toRotationMatrix() * steps[j];
+      }
+    }
     Normal n;
     Eigen::Vector3d blockScore = Eigen::Vector3d::Zero();
     std::size_t block = 0;
@@ -56,14 +70,8 @@ class Problem {
       Eigen::Matrix3d phi = Eigen::Matrix3d::Identity();
       bool ok = true;
       for (std::size_t j = i; j < i + span_ && ok; ++j) {
-        const double h = (time_[j + 1] - time_[j]) / kSteps;
-        for (int s = 0; s < kSteps && ok; ++s) {
-          const auto w = gyroAt(j, time_[j] + (s + 0.5) * h + lag);
-          ok = w.has_value();
-          const double angle = ok ? w->norm() * h : 0.0;
-          // The body-frame field turns by -omega dt.
-          if (angle > 0) phi = Eigen::AngleAxisd(-angle, *w / w->norm()).toRotationMatrix() * phi;
-        }
+        ok = valid[j];
+        phi = steps[j] * phi;
       }
       if (!ok) continue;
       const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - phi;
@@ -143,25 +151,30 @@ std::optional<GyroHardIron> estimateGyroHardIron(const std::vector<Eigen::Vector
   const auto span = static_cast<std::size_t>(std::max(1.0, std::round(options.spanSeconds / dt)));
   const Problem problem(mag, gyro, time, span, 2.5 * dt);
 
-  // Lag: grid over +-maxLagSamples in fifths of a sample, then a parabola through the best
-  // grid point and its neighbours.
-  const double step = 0.2 * dt;
-  const int half = static_cast<int>(std::round(options.maxLagSamples * dt / step));
-  std::vector<double> cost(static_cast<std::size_t>(2 * half + 1));
-  std::size_t best = 0;
+  // Lag: grid over +-maxLagSamples in half samples, then twice a parabola through the best
+  // point and neighbours (half a sample, then a tenth) instead of a fine grid: a third of the
+  // cost, the same lag within 0.01 sample on BROAD 32.
+  const double coarse = 0.5 * dt;
+  const int half = static_cast<int>(std::round(options.maxLagSamples * dt / coarse));
+  double lag = 0.0, best = HUGE_VAL;
   for (int k = -half; k <= half; ++k) {
-    const auto j = static_cast<std::size_t>(k + half);
-    cost[j] = problem.costAt(k * step);
-    if (cost[j] < cost[best]) best = j;
+    const double c = problem.costAt(k * coarse);
+    if (c < best) {
+      best = c;
+      lag = k * coarse;
+    }
   }
-  if (!std::isfinite(cost[best])) return refuse("too few samples for the gyroscope");
-  double lag = (static_cast<double>(best) - half) * step;
-  if (best > 0 && best + 1 < cost.size()) {
-    const double c0 = cost[best - 1], c1 = cost[best], c2 = cost[best + 1];
-    const double curvature = c0 - 2 * c1 + c2;
-    if (curvature > 0) {
-      const double shift = 0.5 * (c0 - c2) / curvature * step;  // within half a grid step
-      if (problem.costAt(lag + shift) <= c1) lag += shift;
+  if (!std::isfinite(best)) return refuse("too few samples for the gyroscope");
+  for (const double step : {coarse, 0.1 * dt}) {
+    if (half == 0) break;
+    const double c0 = problem.costAt(lag - step), c2 = problem.costAt(lag + step);
+    const double curvature = c0 - 2 * best + c2;
+    if (!(curvature > 0)) break;
+    const double shift = std::clamp(0.5 * (c0 - c2) / curvature, -1.0, 1.0) * step;
+    const double c = problem.costAt(lag + shift);
+    if (c <= best) {
+      best = c;
+      lag += shift;
     }
   }
 
