@@ -1,6 +1,9 @@
 #include "core/calibration/coverage.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace magcal {
 namespace {
@@ -42,9 +45,9 @@ Eigen::Vector3d idealCentre(int region) {
                          std::sin(lat));
 }
 
-}  // namespace
-
-int coverageRegion(const Eigen::Vector3d& d) {
+// The definition: MotionCal's latitude and longitude by atan2. Used near band and sector edges,
+// where the fast path below could round the other way.
+int regionByAngles(const Eigen::Vector3d& d) {
   const double longitude = std::atan2(d.y(), d.x()) + kPi;
   const double latitude = kPi / 2.0 - std::atan2(std::hypot(d.x(), d.y()), d.z());
   if (latitude > kCapLatitude) return 0;
@@ -52,6 +55,72 @@ int coverageRegion(const Eigen::Vector3d& d) {
   if (latitude > kTemperateLatitude) return 1 + bandIndex(longitude, 15);
   if (latitude < -kTemperateLatitude) return 84 + bandIndex(longitude, 15);
   return (latitude >= 0.0 ? 16 : 50) + bandIndex(longitude, 34);
+}
+
+// Monotone stand-in for the angle of (x, y) in [0, 2 pi): the "diamond angle" in [0, 4), one
+// division instead of an atan2.
+double diamondAngle(double x, double y) {
+  if (y >= 0) return x >= 0 ? y / (x + y) : 1.0 - x / (y - x);
+  return x < 0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+}
+
+// Sector edges of a band of n regions as diamond angles, and a lookup on a fine grid of the
+// diamond angle (at most one edge per cell) so a direction's sector takes one comparison.
+struct Band {
+  static constexpr int kCells = 256;
+  int n = 0;
+  std::array<double, 36> edge{};  // edge[k] = diamond angle of longitude 2 pi k / n, k = 0..n
+  std::array<std::uint8_t, kCells> first{};  // sector at the start of each cell
+  explicit Band(int regions) : n(regions) {
+    for (int k = 0; k <= n; ++k) {
+      const double a = 2.0 * kPi * k / n;
+      edge[k] = k == n ? 4.0 : diamondAngle(std::cos(a), std::sin(a));
+    }
+    int k = 0;
+    for (int c = 0; c < kCells; ++c) {
+      while (k + 1 < n && edge[k + 1] <= 4.0 * c / kCells) ++k;
+      first[c] = static_cast<std::uint8_t>(k);
+    }
+  }
+  // Sector of diamond angle p, or -1 when p lies within `margin` of an edge.
+  int sector(double p, double margin) const {
+    int k = first[std::min(kCells - 1, static_cast<int>(p * (kCells / 4.0)))];
+    if (k + 1 < n && p >= edge[k + 1]) ++k;
+    if (p - edge[k] < margin || edge[k + 1] - p < margin) return -1;
+    return k;
+  }
+};
+
+struct Tables {
+  Band temperate{15}, tropical{34};
+  // sin^2 of the band edges: latitude > edge exactly when z > 0 and z^2 > sin^2(edge) |d|^2.
+  double sin2Cap = std::sin(kCapLatitude) * std::sin(kCapLatitude);
+  double sin2Temperate = std::sin(kTemperateLatitude) * std::sin(kTemperateLatitude);
+};
+// Relative distance to an edge below which the definition decides (far above rounding).
+constexpr double kMargin = 1e-12;
+
+}  // namespace
+
+int coverageRegion(const Eigen::Vector3d& d) {
+  // Same regions as regionByAngles without its three transcendental calls: band by comparing
+  // z^2 with the squared sines of the band edges, sector by the diamond angle against the
+  // edges' diamond angles. Directions near an edge (and zero, huge or non-finite ones) are
+  // left to the definition, so the result is identical.
+  static const Tables t;
+  const double x = d.x(), y = d.y(), z = d.z();
+  const double z2 = z * z, r2 = x * x + y * y + z2;
+  if (!(r2 > 1e-200 && r2 < 1e200)) return regionByAngles(d);
+  const double cap = z2 - t.sin2Cap * r2, mid = z2 - t.sin2Temperate * r2;
+  if (std::abs(cap) < kMargin * r2 || std::abs(mid) < kMargin * r2 || z2 < kMargin * r2)
+    return regionByAngles(d);
+  if (cap > 0) return z > 0 ? 0 : 99;
+  // Longitude atan2(y, x) + pi is the angle of (-x, -y).
+  const Band& band = mid > 0 ? t.temperate : t.tropical;
+  const int k = band.sector(diamondAngle(-x, -y), kMargin);
+  if (k < 0) return regionByAngles(d);
+  if (mid > 0) return (z > 0 ? 1 : 84) + k;
+  return (z > 0 ? 16 : 50) + k;
 }
 
 CoverageReport computeCoverage(const std::vector<Eigen::Vector3d>& calibrated,
