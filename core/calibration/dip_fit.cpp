@@ -6,7 +6,9 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
+#include <unsupported/Eigen/FFT>
 
 namespace magcal::fit {
 namespace {
@@ -36,6 +38,7 @@ struct Noise {
   double v2 = 1.0, h2 = 1.0;  // residual variances
   double h = 0.0, d = 0.0;    // H and d that scale the accelerometer part (fixed per round)
   double cauchy = kCauchyMild;
+  double infoV = 1.0, infoH = 1.0;  // 1 / correlation time: scales the data information
 };
 
 struct Normal {
@@ -123,12 +126,12 @@ Normal accumulate(const std::vector<Eigen::Vector3d>& samples, const Prepared& p
     row(n, jv);
     jv(12) = -1.0;
     const double robustV = weigh(ne, rv, varV, sw, nz);
-    const double av = sw * robustV / varV;
+    const double av = sw * robustV / varV * nz.infoV;
     double bh = 0.0;
     if (hl > 1e-9 * (hLen + std::abs(s.d))) {
       row(ch / hl, jh);
       jh(3) = -1.0;
-      bh = sw * weigh(ne, rh, varH, sw, nz) / varH;
+      bh = sw * weigh(ne, rh, varH, sw, nz) / varH * nz.infoH;
     }
     rankTwo(ne, jv, av, jh, bh);
     ne.g.noalias() += (av * rv) * jv + (bh * rh) * jh;
@@ -212,6 +215,42 @@ void addPriors(Normal& ne, const State& s, const Eigen::Vector3d& rotationVector
     }
 }
 
+// Shape terms the model does not have stay at their start (zero): unit rows in the normal matrix.
+int firstFixed(Shape shape) {
+  return shape == Shape::Sphere ? 4 : shape == Shape::Diagonal ? 6 : 9;
+}
+void fixShape(Normal& ne, Shape shape) {
+  for (int i = firstFixed(shape); i < 9; ++i) {
+    ne.h.row(i).setZero();
+    ne.h.col(i).setZero();
+    ne.h(i, i) = 1.0;
+    ne.g(i) = 0.0;
+  }
+}
+
+// Residuals of usable samples in sample (time) order, normalised by their variance and clipped
+// at the Cauchy scale so a few jerks do not set the correlation; their correlation times.
+void correlationTimes(const std::vector<Eigen::Vector3d>& samples, const Prepared& prep,
+                      const State& s, const Noise& nz, double& tauV, double& tauH) {
+  std::vector<double> zv, zh;
+  zv.reserve(samples.size());
+  zh.reserve(samples.size());
+  const Eigen::Matrix3d qw = s.q * softIronOf(s.theta, Shape::Full);
+  const double clip = nz.cauchy;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector3d& n = prep.n[i];
+    if (n.isZero(0.0)) continue;
+    const Eigen::Vector3d c = qw * (samples[i] - s.theta.head<3>());
+    const double v = n.dot(c);
+    const double varV = nz.v2 + nz.h * nz.h * prep.kappa[i];
+    const double varH = nz.h2 + nz.d * nz.d * prep.kappa[i];
+    zv.push_back(std::clamp((v - s.d) / std::sqrt(varV), -clip, clip));
+    zh.push_back(std::clamp(((c - v * n).norm() - s.theta(3)) / std::sqrt(varH), -clip, clip));
+  }
+  tauV = integratedAutocorrelationTime(zv);
+  tauH = integratedAutocorrelationTime(zh);
+}
+
 Eigen::Vector3d logOf(const Eigen::Matrix3d& q) {
   const Eigen::AngleAxisd aa(q);
   return aa.angle() * aa.axis();
@@ -243,12 +282,14 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
   // Start: the magnetometer-only solution, no rotation, d and H from its calibrated field.
   State s;
   s.theta = start;
+  for (int i = firstFixed(o.shape); i < 9; ++i) s.theta(i) = 0.0;
+  s.q = o.startRotation;
   {
-    const Eigen::Matrix3d w = softIronOf(start, Shape::Full);
+    const Eigen::Matrix3d w = s.q * softIronOf(s.theta, Shape::Full);
     double sv = 0, sh = 0, k = 0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (prep.n[i].isZero(0.0)) continue;
-      const Eigen::Vector3d c = w * (samples[i] - start.head<3>());
+      const Eigen::Vector3d c = w * (samples[i] - s.theta.head<3>());
       const double v = prep.n[i].dot(c);
       sv += v;
       sh += (c - v * prep.n[i]).norm();
@@ -272,6 +313,7 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
     Eigen::Vector3d rvec = logOf(s.q);
     current = accumulate(samples, prep, s, nz, o);
     addPriors(current, s, rvec, o);
+    fixShape(current, o.shape);
     double lambda = 1e-4;
     termination = "iteration limit";
     for (int it = 0; it < o.maxIterations; ++it) {
@@ -289,6 +331,7 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
         const Eigen::Vector3d trialR = logOf(trial.q);
         Normal next = accumulate(samples, prep, trial, nz, o);
         addPriors(next, trial, trialR, o);
+        fixShape(next, o.shape);
         if (next.cost <= current.cost) {
           const double gain = current.cost - next.cost;
           s = trial;
@@ -311,11 +354,22 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
     }
     estimateNoise(samples, prep, s, nz);
   }
-  // Information at the final point with the final noise levels.
+  // Information at the final point with the final noise levels; consecutive samples with
+  // correlated residuals carry less information than their count says.
+  if (o.covariance && o.serialCorrelation) {
+    correlationTimes(samples, prep, s, nz, out.correlationVertical, out.correlationHorizontal);
+    nz.infoV = 1.0 / out.correlationVertical;
+    nz.infoH = 1.0 / out.correlationHorizontal;
+  }
   const Eigen::Vector3d rvec = logOf(s.q);
   Normal last = accumulate(samples, prep, s, nz, o);
   addPriors(last, s, rvec, o);
-  const Mat cov = last.h.ldlt().solve(Mat::Identity());
+  fixShape(last, o.shape);
+  Mat cov = last.h.ldlt().solve(Mat::Identity());
+  for (int i = firstFixed(o.shape); i < 9; ++i) {
+    cov.row(i).setZero();
+    cov.col(i).setZero();
+  }
 
   const double hLen = s.theta(3), radius = std::hypot(hLen, s.d);
   Eigen::Matrix<double, 9, P> t = Eigen::Matrix<double, 9, P>::Zero();
@@ -345,6 +399,60 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
   out.iterations = iterations;
   out.termination = termination;
   return out;
+}
+
+double DipResiduals::rms() const {
+  return weight > 0 ? std::sqrt((vertical + horizontal) / (2.0 * weight)) : 0.0;
+}
+double DipResiduals::verticalRms() const { return weight > 0 ? std::sqrt(vertical / weight) : 0.0; }
+double DipResiduals::horizontalRms() const {
+  return weight > 0 ? std::sqrt(horizontal / weight) : 0.0;
+}
+
+DipResiduals dipResiduals(const std::vector<Eigen::Vector3d>& samples,
+                          const std::vector<Eigen::Vector3d>& accelerometer, const DipFitted& fit,
+                          const std::vector<double>* weights) {
+  DipResiduals out;
+  const Eigen::Matrix3d qw = fit.rotation * softIronOf(fit.theta, Shape::Full);
+  const Eigen::Vector3d b = fit.theta.head<3>();
+  for (std::size_t i = 0; i < samples.size() && i < accelerometer.size(); ++i) {
+    const double w = weights ? (*weights)[i] : 1.0;
+    const double l = accelerometer[i].norm();
+    if (!(w > 0) || !(l > 0) || !std::isfinite(l)) continue;
+    const Eigen::Vector3d n = accelerometer[i] / l;
+    const Eigen::Vector3d c = qw * (samples[i] - b);
+    const double v = n.dot(c);
+    const double rv = v - fit.vertical, rh = (c - v * n).norm() - fit.horizontal;
+    out.vertical += w * rv * rv;
+    out.horizontal += w * rh * rh;
+    out.weight += w;
+  }
+  return out;
+}
+
+double integratedAutocorrelationTime(const std::vector<double>& series) {
+  const std::size_t n = series.size();
+  if (n < 16) return 1.0;
+  double mean = 0;
+  for (double x : series) mean += x;
+  mean /= static_cast<double>(n);
+  std::size_t m = 1;
+  while (m < 2 * n) m <<= 1;  // zero padding: the circular correlation is the linear one
+  std::vector<double> padded(m, 0.0);
+  for (std::size_t i = 0; i < n; ++i) padded[i] = series[i] - mean;
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> spectrum;
+  fft.fwd(spectrum, padded);
+  for (auto& c : spectrum) c = std::norm(c);
+  std::vector<double> acov;
+  fft.inv(acov, spectrum);
+  if (!(acov[0] > 0)) return 1.0;
+  double tau = 1.0;
+  for (std::size_t k = 1; k < n / 2; ++k) {
+    tau += 2.0 * acov[k] / acov[0];
+    if (static_cast<double>(k) >= 5.0 * tau) break;
+  }
+  return std::max(1.0, tau);
 }
 
 }  // namespace magcal::fit

@@ -18,11 +18,17 @@
 namespace magcal::fit {
 
 struct DipFitOptions {
+  Shape shape = Shape::Full;     ///< Sphere: S = I; Diagonal: no cross terms (start's kept at 0)
   Priors priors;                 ///< on (b, R, shape) as in geometric_fit; sigma 0 = none
   double rotationSigma = 0.087;  ///< small-angle prior on each component of r, rad (5 deg)
   const std::vector<double>* weights = nullptr;  ///< per sample (de-clustering), nullptr: all 1
   bool robust = false;                           ///< Cauchy on the normalised residuals
   int maxIterations = 60;
+  Eigen::Matrix3d startRotation = Eigen::Matrix3d::Identity();  ///< warm start of Q
+  /// Samples in time order: inflate the data information by the residuals' integrated
+  /// autocorrelation time, so N consecutive, correlated samples do not count as N independent.
+  bool serialCorrelation = true;
+  bool covariance = true;  ///< false: skip the covariance (cross-validation refits)
   std::function<bool()> cancelled;
 };
 
@@ -41,6 +47,9 @@ struct DipFitted {
   double residualRms = 0.0;                           ///< of | |c| - R |, input units
   double gravity = 0.0;                               ///< median |a|, accelerometer units
   std::size_t downweighted = 0;  ///< samples with weight < 0.5 (dynamic acceleration, robust)
+  /// Integrated autocorrelation time of r_v and r_h in samples (1: independent); the
+  /// covariance is inflated by it.
+  double correlationVertical = 1.0, correlationHorizontal = 1.0;
   int iterations = 0;
   std::string termination;
 };
@@ -50,5 +59,22 @@ struct DipFitted {
 DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
                      const std::vector<Eigen::Vector3d>& accelerometer, const Theta& start,
                      const DipFitOptions& options);
+
+/// Squared residuals (r_v, r_h) of a fitted state, summed with `weights` (nullptr: all 1; a zero
+/// weight skips the sample): the held-out score of the dip cross-validation.
+struct DipResiduals {
+  double vertical = 0.0, horizontal = 0.0;  ///< weighted sums of squares
+  double weight = 0.0;                      ///< sum of weights of usable samples
+  [[nodiscard]] double rms() const;         ///< over both residuals
+  [[nodiscard]] double verticalRms() const;
+  [[nodiscard]] double horizontalRms() const;
+};
+DipResiduals dipResiduals(const std::vector<Eigen::Vector3d>& samples,
+                          const std::vector<Eigen::Vector3d>& accelerometer, const DipFitted& fit,
+                          const std::vector<double>* weights);
+
+/// Integrated autocorrelation time of a series (Sokal's window: the smallest M >= 5 tau(M)),
+/// at least 1.
+double integratedAutocorrelationTime(const std::vector<double>& series);
 
 }  // namespace magcal::fit

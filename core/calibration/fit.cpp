@@ -283,18 +283,18 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   // Narrow tilt with an accelerometer: the joint fit with the constant dip replaces the
   // anchored magnetometer-only one (dip_calibration.h); without one, today's path.
   std::string dipNote;
-  if (obs.narrow() && !obs.planar() && !options.accelerometer.empty() &&
-      trials.back().model == FitModel::Full) {
+  if (obs.narrow() && !obs.planar() && !options.accelerometer.empty()) {
+    DipCandidates dc;
+    for (const auto& t : trials) {
+      dc.models.push_back(t.model);
+      dc.starts.push_back(t.refined.theta);
+    }
+    dc.magnetometerOnly = candidates;
+    dc.folds = folds.empty() ? nullptr : &folds;
+    dc.foldCount = kFolds;
+    dc.gapsPercent = gapsPercent;
     if (auto dip = fitNarrowWithDip(samples, options, trials.back().options, trials.back().refined,
-                                    obs, dipNote)) {
-      for (std::size_t i = 0; i < candidates.size(); ++i) {
-        candidates[i].chosen = i + 1 == candidates.size();
-        candidates[i].note = candidates[i].chosen
-                                 ? "chosen: fitted jointly with the accelerometer's constant dip"
-                                 : "refused on narrow tilt: the accelerometer's dip constrains the "
-                                   "full model";
-      }
-      dip->candidates = std::move(candidates);
+                                    dc, obs, dipNote)) {
       if (!gyro.note.empty()) dip->verdict.warnings.push_back(gyro.note);
       return *dip;
     }
