@@ -38,69 +38,101 @@ struct Normal {
   std::size_t downweighted = 0;
 };
 
-// Jacobian of r = |W(m - b)| - R with respect to the first P entries of theta.
+constexpr int kBlock = 32;  // samples per block: the Jacobian rows of a block stay in L1
+
+// Residuals, IRLS weights and Jacobian rows of one block of samples, then its contribution to
+// the normal equations: one dot product of two Jacobian rows per entry of h.
 template <int P>
-inline double residualAndJacobian(const Eigen::Matrix3d& w, const Theta& theta,
-                                  const Eigen::Vector3d& m, Eigen::Matrix<double, P, 1>& j) {
-  const Eigen::Vector3d u = m - theta.head<3>();
-  const Eigen::Vector3d y = w * u;
-  const double n = y.norm();
-  const Eigen::Vector3d e = y / n;
-  j.template head<3>() = -(w * e);
-  j(3) = -1.0;
-  if constexpr (P >= 6) {
-    j(4) = e.x() * u.x() - e.z() * u.z();
-    j(5) = e.y() * u.y() - e.z() * u.z();
+struct BlockKernel {
+  alignas(64) double jac[P][kBlock];  // row k: d r / d theta_k of every sample of the block
+  alignas(64) double jw[P][kBlock];   // the same rows times the sample's total weight
+  alignas(64) double res[kBlock], wt[kBlock];
+
+  void add(const SampleColumns& c, std::size_t begin, int n, const Eigen::Matrix3d& w,
+           const Theta& theta, const Loss& loss, Normal<P>& ne) {
+    const double* __restrict x = c.x.data() + begin;
+    const double* __restrict y = c.y.data() + begin;
+    const double* __restrict z = c.z.data() + begin;
+    const double* __restrict sw = c.weight.data() + begin;
+    const double b0 = theta(0), b1 = theta(1), b2 = theta(2), radius = theta(3);
+    const double w00 = w(0, 0), w01 = w(0, 1), w02 = w(0, 2), w11 = w(1, 1), w12 = w(1, 2),
+                 w22 = w(2, 2);
+    // W is symmetric, so W e takes the same six coefficients as W u.
+    for (int i = 0; i < n; ++i) {
+      const double ux = x[i] - b0, uy = y[i] - b1, uz = z[i] - b2;
+      const double yx = w00 * ux + w01 * uy + w02 * uz;
+      const double yy = w01 * ux + w11 * uy + w12 * uz;
+      const double yz = w02 * ux + w12 * uy + w22 * uz;
+      const double norm = std::sqrt(yx * yx + yy * yy + yz * yz);
+      const double ex = yx / norm, ey = yy / norm, ez = yz / norm;
+      res[i] = norm - radius;
+      jac[0][i] = -(w00 * ex + w01 * ey + w02 * ez);
+      jac[1][i] = -(w01 * ex + w11 * ey + w12 * ez);
+      jac[2][i] = -(w02 * ex + w12 * ey + w22 * ez);
+      jac[3][i] = -1.0;
+      if constexpr (P >= 6) {
+        jac[4][i] = ex * ux - ez * uz;
+        jac[5][i] = ey * uy - ez * uz;
+      }
+      if constexpr (P >= 9) {
+        jac[6][i] = ex * uy + ey * ux;
+        jac[7][i] = ex * uz + ez * ux;
+        jac[8][i] = ey * uz + ez * uy;
+      }
+    }
+    double cost = 0, ss = 0, wss = 0, wsum = 0;
+    for (int i = 0; i < n; ++i) {
+      double rho, lw;
+      const double r = res[i];
+      loss.eval(r, rho, lw);
+      cost += sw[i] * rho;
+      ss += r * r;
+      wss += sw[i] * lw * r * r;
+      wsum += sw[i] * lw;
+      ne.downweighted += lw < 0.5;
+      wt[i] = sw[i] * lw * loss.invSigma2;
+    }
+    ne.cost += cost;
+    ne.ss += ss;
+    ne.wss += wss;
+    ne.wsum += wsum;
+    for (int i = n; i < kBlock; ++i) {  // a short last block: the rest adds exact zeros
+      res[i] = wt[i] = 0.0;
+      for (int k = 0; k < P; ++k) jac[k][i] = 0.0;
+    }
+    for (int k = 0; k < P; ++k)
+      for (int i = 0; i < kBlock; ++i) jw[k][i] = jac[k][i] * wt[i];
+    using Row = Eigen::Map<const Eigen::Matrix<double, kBlock, 1>, Eigen::Aligned64>;
+    const Row r(res);
+    for (int a = 0; a < P; ++a) {
+      const Row ja(jw[a]);
+      for (int b = 0; b <= a; ++b) ne.h(a, b) += ja.dot(Row(jac[b]));
+      ne.g(a) += ja.dot(r);
+    }
   }
-  if constexpr (P >= 9) {
-    j(6) = e.x() * u.y() + e.y() * u.x();
-    j(7) = e.x() * u.z() + e.z() * u.x();
-    j(8) = e.y() * u.z() + e.z() * u.y();
-  }
-  return n - theta(3);
+};
+
+// Normal equations over [begin, end) of the columns (lower triangle of h).
+template <int P>
+void accumulateRange(const SampleColumns& c, std::size_t begin, std::size_t end,
+                     const Eigen::Matrix3d& w, const Theta& theta, const Loss& loss,
+                     BlockKernel<P>& kernel, Normal<P>& ne) {
+  for (std::size_t s = begin; s < end; s += kBlock)
+    kernel.add(c, s, static_cast<int>(std::min<std::size_t>(kBlock, end - s)), w, theta, loss, ne);
 }
 
-// h += w j j^T on the lower triangle; plain loops beat Eigen's rankUpdate at these sizes.
 template <int P>
-inline void rankOne(Eigen::Matrix<double, P, P>& h, const Eigen::Matrix<double, P, 1>& j,
-                    double w) {
-  for (int a = 0; a < P; ++a) {
-    const double wa = w * j(a);
-    for (int b = 0; b <= a; ++b) h(a, b) += wa * j(b);
-  }
-}
-
-// Adds sample i to the normal equations.
-template <int P>
-inline void addSample(Normal<P>& ne, const Eigen::Matrix3d& w, const Theta& theta,
-                      const std::vector<Eigen::Vector3d>& samples, std::size_t i,
-                      const RefineOptions& o, const Loss& loss) {
-  Eigen::Matrix<double, P, 1> j;
-  double rho, wt;
-  const double r = residualAndJacobian<P>(w, theta, samples[i], j);
-  loss.eval(r, rho, wt);
-  const double sw = o.weights ? (*o.weights)[i] : 1.0;
-  ne.cost += sw * rho;
-  ne.ss += r * r;
-  ne.wss += sw * wt * r * r;
-  ne.wsum += sw * wt;
-  if (wt < 0.5) ++ne.downweighted;
-  const double ws = sw * wt * loss.invSigma2;
-  rankOne<P>(ne.h, j, ws);
-  ne.g.noalias() += (ws * r) * j;
-}
-
-template <int P>
-Normal<P> accumulate(const std::vector<Eigen::Vector3d>& samples, const Theta& theta,
-                     const RefineOptions& o, const Loss& loss,
-                     std::vector<Normal<P>>* perFold = nullptr) {
+Normal<P> accumulate(const SampleColumns& c, const Theta& theta, const RefineOptions& o,
+                     const Loss& loss, std::vector<Normal<P>>* perFold = nullptr) {
   Normal<P> ne;
+  BlockKernel<P> kernel;
   const Eigen::Matrix3d w = softIronOf(theta, o.shape);
-  if (o.folds && perFold) {
-    perFold->assign(static_cast<std::size_t>(o.foldCount), Normal<P>{});
-    for (std::size_t i = 0; i < samples.size(); ++i)
-      addSample<P>((*perFold)[(*o.folds)[i]], w, theta, samples, i, o, loss);
-    for (auto& f : *perFold) {
+  const int folds = c.foldCount();
+  if (folds > 1 && perFold) {
+    perFold->assign(static_cast<std::size_t>(folds), Normal<P>{});
+    for (int k = 0; k < folds; ++k) {
+      auto& f = (*perFold)[static_cast<std::size_t>(k)];
+      accumulateRange<P>(c, c.foldBegin[k], c.foldBegin[k + 1], w, theta, loss, kernel, f);
       f.h = f.h.template selfadjointView<Eigen::Lower>();
       ne.h += f.h;
       ne.g += f.g;
@@ -112,7 +144,7 @@ Normal<P> accumulate(const std::vector<Eigen::Vector3d>& samples, const Theta& t
     }
     return ne;
   }
-  for (std::size_t i = 0; i < samples.size(); ++i) addSample<P>(ne, w, theta, samples, i, o, loss);
+  accumulateRange<P>(c, 0, c.size(), w, theta, loss, kernel, ne);
   ne.h = ne.h.template selfadjointView<Eigen::Lower>();
   return ne;
 }
@@ -137,19 +169,35 @@ bool plausible(const Theta& theta, Shape shape) {
   return eig.eigenvalues().minCoeff() > 0.2 && eig.eigenvalues().maxCoeff() < 5.0;
 }
 
-double robustSigma(const std::vector<Eigen::Vector3d>& samples, const Theta& theta, Shape shape) {
-  std::vector<double> r(samples.size());
+// |residual| of every sample at theta (vectorisable).
+void absResiduals(const SampleColumns& c, std::size_t begin, std::size_t end, const Theta& theta,
+                  Shape shape, double* out) {
   const Eigen::Matrix3d w = softIronOf(theta, shape);
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    r[i] = std::abs((w * (samples[i] - theta.head<3>())).norm() - theta(3));
+  const double b0 = theta(0), b1 = theta(1), b2 = theta(2), radius = theta(3);
+  const double w00 = w(0, 0), w01 = w(0, 1), w02 = w(0, 2), w11 = w(1, 1), w12 = w(1, 2),
+               w22 = w(2, 2);
+  const double* __restrict x = c.x.data();
+  const double* __restrict y = c.y.data();
+  const double* __restrict z = c.z.data();
+  for (std::size_t i = begin; i < end; ++i) {
+    const double ux = x[i] - b0, uy = y[i] - b1, uz = z[i] - b2;
+    const double yx = w00 * ux + w01 * uy + w02 * uz;
+    const double yy = w01 * ux + w11 * uy + w12 * uz;
+    const double yz = w02 * ux + w12 * uy + w22 * uz;
+    out[i] = std::abs(std::sqrt(yx * yx + yy * yy + yz * yz) - radius);
+  }
+}
+
+double robustSigma(const SampleColumns& c, const Theta& theta, Shape shape) {
+  std::vector<double> r(c.size());
+  absResiduals(c, 0, c.size(), theta, shape, r.data());
   auto mid = r.begin() + static_cast<long>(r.size() / 2);
   std::nth_element(r.begin(), mid, r.end());
   return 1.4826 * *mid;
 }
 
 template <int P>
-Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
-                const RefineOptions& options) {
+Refined refineP(const SampleColumns& samples, Theta theta, const RefineOptions& options) {
   Refined out;
   Loss loss;
   loss.invSigma2 = 1.0 / (options.noiseSigma * options.noiseSigma);
@@ -226,9 +274,9 @@ Refined refineP(const std::vector<Eigen::Vector3d>& samples, Theta theta,
 }
 
 template <int P>
-CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
-                               const std::vector<std::uint8_t>& folds, int foldCount,
-                               const Refined& fit, const RefineOptions& options) {
+CrossValidation crossValidateP(const SampleColumns& c, const Refined& fit,
+                               const RefineOptions& options) {
+  const int foldCount = c.foldCount();
   Loss loss;
   loss.invSigma2 = 1.0 / (options.noiseSigma * options.noiseSigma);
   if (options.robust) {
@@ -236,7 +284,6 @@ CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
     loss.scale = kCauchy * fit.robustScale;
   }
   std::vector<Normal<P>> perFold(static_cast<std::size_t>(foldCount));
-  const Eigen::Matrix3d w = softIronOf(fit.theta, options.shape);
   if (fit.foldInformation.size() == perFold.size()) {
     // The last LM pass kept them (same point, same loss).
     for (int k = 0; k < foldCount; ++k) {
@@ -244,34 +291,30 @@ CrossValidation crossValidateP(const std::vector<Eigen::Vector3d>& samples,
       perFold[k].g = fit.foldGradient[k].head<P>();
     }
   } else {
-    for (std::size_t i = 0; i < samples.size(); ++i)
-      addSample<P>(perFold[folds[i]], w, fit.theta, samples, i, options, loss);
+    const Eigen::Matrix3d w = softIronOf(fit.theta, options.shape);
+    BlockKernel<P> kernel;
+    for (int k = 0; k < foldCount; ++k)
+      accumulateRange<P>(c, c.foldBegin[k], c.foldBegin[k + 1], w, fit.theta, loss, kernel,
+                         perFold[k]);
   }
   const Eigen::Matrix<double, P, P> total = fit.information.topLeftCorner<P, P>();
-  std::vector<Theta> thetas(static_cast<std::size_t>(foldCount), fit.theta);
-  std::vector<Eigen::Matrix3d> ws(static_cast<std::size_t>(foldCount));
-  for (int k = 0; k < foldCount; ++k) {
-    const Eigen::Matrix<double, P, P> hk = perFold[k].h.template selfadjointView<Eigen::Lower>();
-    const Eigen::Matrix<double, P, P> train = total - hk;
-    thetas[k].head<P>() += train.ldlt().solve(perFold[k].g);
-    ws[k] = softIronOf(thetas[k], options.shape);
-  }
   // Held-out residuals; a robust fit clips them at 3 sigma so outliers do not pick the model.
   const double clip = options.robust ? 3.0 * fit.robustScale : INFINITY;
-  double held = 0, train = 0, wsum = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const int k = folds[i];
-    const Eigen::Vector3d& m = samples[i];
-    const double r =
-        std::min(std::abs((ws[k] * (m - thetas[k].head<3>())).norm() - thetas[k](3)), clip);
-    const double r0 =
-        std::min(std::abs((w * (m - fit.theta.head<3>())).norm() - fit.theta(3)), clip);
-    const double sw = options.weights ? (*options.weights)[i] : 1.0;
-    held += sw * r * r;
-    train += sw * r0 * r0;
-    wsum += sw;
+  std::vector<double> held(c.size()), train(c.size());
+  absResiduals(c, 0, c.size(), fit.theta, options.shape, train.data());
+  for (int k = 0; k < foldCount; ++k) {
+    const Eigen::Matrix<double, P, P> hk = perFold[k].h.template selfadjointView<Eigen::Lower>();
+    const Eigen::Matrix<double, P, P> rest = total - hk;
+    Theta theta = fit.theta;
+    theta.head<P>() += rest.ldlt().solve(perFold[k].g);
+    absResiduals(c, c.foldBegin[k], c.foldBegin[k + 1], theta, options.shape, held.data());
   }
-  return {std::sqrt(held / wsum), std::sqrt(train / wsum)};
+  using Column = Eigen::Map<const Eigen::ArrayXd>;
+  const auto n = static_cast<Eigen::Index>(c.size());
+  const Column heldR(held.data(), n), trainR(train.data(), n), sw(c.weight.data(), n);
+  const double wsum = sw.sum();
+  return {std::sqrt((sw * heldR.min(clip).square()).sum() / wsum),
+          std::sqrt((sw * trainR.min(clip).square()).sum() / wsum)};
 }
 
 }  // namespace
@@ -332,15 +375,60 @@ double residualOf(const Theta& theta, Shape shape, const Eigen::Vector3d& m) {
   return (softIronOf(theta, shape) * (m - theta.head<3>())).norm() - theta(3);
 }
 
-Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
-               const RefineOptions& options) {
+SampleColumns columnsOf(const std::vector<Eigen::Vector3d>& samples,
+                        const std::vector<std::uint8_t>* folds, int foldCount,
+                        const std::vector<double>* weights) {
+  const int count = folds ? std::max(foldCount, 1) : 1;
+  SampleColumns c;
+  c.foldBegin.assign(static_cast<std::size_t>(count) + 1, 0);
+  if (folds)
+    for (std::uint8_t k : *folds) ++c.foldBegin[static_cast<std::size_t>(k) + 1];
+  else
+    c.foldBegin[1] = samples.size();
+  for (int k = 0; k < count; ++k) c.foldBegin[k + 1] += c.foldBegin[k];
+  const auto n = static_cast<Eigen::Index>(samples.size());
+  c.x.resize(n);
+  c.y.resize(n);
+  c.z.resize(n);
+  c.weight.resize(n);
+  std::vector<std::size_t> next(c.foldBegin.begin(), c.foldBegin.end() - 1);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto j = static_cast<Eigen::Index>(folds ? next[(*folds)[i]]++ : i);
+    c.x(j) = samples[i].x();
+    c.y(j) = samples[i].y();
+    c.z(j) = samples[i].z();
+    c.weight(j) = weights ? (*weights)[i] : 1.0;
+  }
+  return c;
+}
+
+Refined refine(const SampleColumns& columns, const Theta& start, const RefineOptions& options) {
   switch (options.shape) {
     case Shape::Sphere:
-      return refineP<4>(samples, start, options);
+      return refineP<4>(columns, start, options);
     case Shape::Diagonal:
-      return refineP<6>(samples, start, options);
+      return refineP<6>(columns, start, options);
     case Shape::Full:
-      return refineP<9>(samples, start, options);
+      return refineP<9>(columns, start, options);
+  }
+  throw std::logic_error("unknown shape");
+}
+
+Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
+               const RefineOptions& options) {
+  return refine(columnsOf(samples, options.folds, options.foldCount, options.weights), start,
+                options);
+}
+
+CrossValidation crossValidate(const SampleColumns& columns, const Refined& fit,
+                              const RefineOptions& options) {
+  switch (options.shape) {
+    case Shape::Sphere:
+      return crossValidateP<4>(columns, fit, options);
+    case Shape::Diagonal:
+      return crossValidateP<6>(columns, fit, options);
+    case Shape::Full:
+      return crossValidateP<9>(columns, fit, options);
   }
   throw std::logic_error("unknown shape");
 }
@@ -348,15 +436,7 @@ Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
 CrossValidation crossValidate(const std::vector<Eigen::Vector3d>& samples,
                               const std::vector<std::uint8_t>& folds, int foldCount,
                               const Refined& fit, const RefineOptions& options) {
-  switch (options.shape) {
-    case Shape::Sphere:
-      return crossValidateP<4>(samples, folds, foldCount, fit, options);
-    case Shape::Diagonal:
-      return crossValidateP<6>(samples, folds, foldCount, fit, options);
-    case Shape::Full:
-      return crossValidateP<9>(samples, folds, foldCount, fit, options);
-  }
-  throw std::logic_error("unknown shape");
+  return crossValidate(columnsOf(samples, &folds, foldCount, options.weights), fit, options);
 }
 
 }  // namespace magcal::fit

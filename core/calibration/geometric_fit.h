@@ -67,6 +67,23 @@ struct Refined {
 /// Residual |W(m - b)| - R of one sample.
 double residualOf(const Theta& theta, Shape shape, const Eigen::Vector3d& m);
 
+/// The samples as columns (x, y, z, weight), grouped by cross-validation fold so that every
+/// fold's sums run over one contiguous range: the per-sample work then vectorises and the normal
+/// equations of a block of samples are a few dot products. Built once, shared by all models.
+struct SampleColumns {
+  Eigen::VectorXd x, y, z, weight;     ///< weight 1 unless weights were given
+  std::vector<std::size_t> foldBegin;  ///< fold k is [foldBegin[k], foldBegin[k + 1])
+  [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(x.size()); }
+  [[nodiscard]] int foldCount() const { return static_cast<int>(foldBegin.size()) - 1; }
+};
+/// folds nullptr: one fold. weights nullptr: all 1.
+SampleColumns columnsOf(const std::vector<Eigen::Vector3d>& samples,
+                        const std::vector<std::uint8_t>* folds, int foldCount,
+                        const std::vector<double>* weights);
+
+/// Uses the folds and weights of `columns` (options.folds and options.weights are ignored).
+Refined refine(const SampleColumns& columns, const Theta& start, const RefineOptions& options);
+/// Builds the columns from options.folds and options.weights, then refines.
 Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
                const RefineOptions& options);
 
@@ -76,6 +93,8 @@ struct CrossValidation {
   double heldOutRms = 0.0;
   double trainRms = 0.0;
 };
+CrossValidation crossValidate(const SampleColumns& columns, const Refined& fit,
+                              const RefineOptions& options);
 CrossValidation crossValidate(const std::vector<Eigen::Vector3d>& samples,
                               const std::vector<std::uint8_t>& folds, int foldCount,
                               const Refined& fit, const RefineOptions& options);
