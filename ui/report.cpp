@@ -104,6 +104,14 @@ QString reportHtml(const WizardState& s, const ReportMeta& meta,
     h += QStringLiteral("<h2>Heading on held-out data</h2><p>Chosen correction: <b>%1</b>.</p>")
              .arg(s.chosenMethod.toHtmlEscaped());
     h += QStringLiteral("<pre>%1</pre>").arg(esc(evaluation::formatComparison(*s.comparison)));
+    if (s.choice) {
+      h += QStringLiteral("<p>%1.</p>").arg(esc(s.choice->why));
+      for (const auto& f : s.choice->failures) h += QStringLiteral("<p>fail: %1</p>").arg(esc(f));
+    }
+    h += QStringLiteral("<p>Held-out test blocks by heading bin (1 s block means, deg):</p>");
+    h += QStringLiteral("<pre>%1</pre>")
+             .arg(esc(evaluation::formatBinTable(*s.comparison,
+                                                 {"network", "deviation_table", "none"})));
     h += QStringLiteral("<img src='%1' width='520'><br><img src='%2' width='520'>")
              .arg(imageSource(QStringLiteral("error")), imageSource(QStringLiteral("loss")));
   }
@@ -146,6 +154,11 @@ nlohmann::json reportJson(const WizardState& s, const ReportMeta& meta) {
   j["validation"] = {{"pass", s.validationPassed},
                      {"overridden", s.validationOverridden},
                      {"method", s.chosenMethod.toStdString()}};
+  if (s.choice) {
+    j["validation"]["why"] = s.choice->why;
+    j["validation"]["failures"] = s.choice->failures;
+    if (s.selection) j["validation"]["selection"] = evaluation::toJson(*s.selection);
+  }
   if (s.writeResult)
     j["write"] = {{"ok", s.writeResult->ok()},
                   {"failure", device::failureName(s.writeResult->failure)},

@@ -54,10 +54,14 @@ Eigen::Quaterniond Motion::attitude(double t) const {
                               4 * deg * std::sin(0.5 * sway));
     }
     case Scenario::Turntable: {
-      // 30 degree steps every 5 s (1 s to move), then hold; a tilt change every full turn.
+      // 30 degree steps every 5 s (1 s to move), then hold; a tilt change every full turn, made
+      // during that turn's first move (a jump would be a physically impossible spin).
       double k = std::floor(t / 5.0), s = t - k * 5.0;
       double yaw = (k + std::min(s, 1.0)) * 30 * deg;
-      double tilt = std::fmod(std::floor(t / 60.0), 3.0) * 20 * deg - 20 * deg;
+      auto level = [deg](double turn) { return std::fmod(turn, 3.0) * 20 * deg - 20 * deg; };
+      const double turn = std::floor(t / 60.0), into = t - 60.0 * turn;
+      double tilt = level(turn);
+      if (turn > 0 && into < 1.0) tilt = level(turn - 1) + (tilt - level(turn - 1)) * into;
       return fromYawPitchRoll(yaw + phase_.x(), tilt, 0.0);
     }
     case Scenario::StaticSoftIron:

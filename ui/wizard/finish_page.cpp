@@ -31,6 +31,10 @@ FinishPage::FinishPage(WizardState& state)
   summary_->setWordWrap(true);
   summary_->setTextFormat(Qt::RichText);
   saved_->setWordWrap(true);
+  // Word-wrapped labels do not reserve their height at small window sizes: reserve it here.
+  summary_->setMinimumHeight(2 * summary_->fontMetrics().lineSpacing() + 4);
+  saved_->setMinimumHeight(6 * saved_->fontMetrics().lineSpacing() + 4);
+  saved_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   auto* save =
       new QPushButton(tr("Save calibration, session and report (HTML, PDF, JSON)..."), this);
   auto* form = new QFormLayout;
@@ -56,12 +60,13 @@ FinishPage::FinishPage(WizardState& state)
 
 void FinishPage::initializePage() {
   const bool wrote = s_.writeResult && s_.writeResult->ok();
-  summary_->setText(tr("Fit: %1. Heading validation: %2%3. Write-back: %4.")
+  summary_->setText(tr("Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.")
                         .arg(s_.fit && s_.fit->verdict.pass ? tr("pass") : tr("fail"))
                         .arg(s_.validationPassed ? tr("pass") : tr("fail"))
                         .arg(s_.validationOverridden ? tr(" (overridden)") : QString())
                         .arg(wrote ? tr("<b style='color:#2ca02c'>written and verified</b>")
-                                   : tr("<b>not written</b>")));
+                                   : tr("<b>not written</b>"))
+                        .arg(s_.chosenMethod.toHtmlEscaped()));
 }
 
 QStringList FinishPage::saveAll(const QString& folder) {

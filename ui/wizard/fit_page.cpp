@@ -7,6 +7,8 @@
 #include <QTableWidget>
 #include <QTextEdit>
 #include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QValueAxis>
 #include <QtConcurrent>
 
 #include "ui/point_cloud_view.h"
@@ -48,7 +50,7 @@ FitPage::FitPage(WizardState& state)
   // The 3-D view gets the whole left column: its axis labels keep a fixed screen size, so a
   // short view crowds them into each other.
   view_->setMinimumSize(420, 420);
-  residuals_->setMinimumHeight(190);
+  residuals_->setMinimumHeight(230);
 
   auto* left = new QVBoxLayout;
   left->addWidget(view_, 1);
@@ -141,8 +143,14 @@ void FitPage::finished() {
   for (std::size_t i = 0; i < s_.raw.size(); ++i)
     res.push_back(QPointF(i, r.calibration.apply(s_.raw[i]).norm() - r.calibration.fieldStrength));
   residuals_->setPoints(0, res);
+  // Whole-number ticks: the range is a multiple of 60 samples cut into 6 intervals.
+  residuals_->setFixedX(0, 60.0 * std::ceil(double(std::max<std::size_t>(s_.raw.size(), 1)) / 60));
+  if (auto* x =
+          qobject_cast<QtCharts::QValueAxis*>(residuals_->chart()->axes(Qt::Horizontal).value(0)))
+    x->setTickCount(7);
   models_->setRowCount(static_cast<int>(r.candidates.size()));
-  models_->setFixedHeight(models_->horizontalHeader()->height() + 24 * models_->rowCount() + 4);
+  models_->setFixedHeight(models_->horizontalHeader()->sizeHint().height() +
+                          24 * models_->rowCount() + 2 * models_->frameWidth() + 2);
   for (int i = 0; i < models_->rowCount(); ++i) {
     const auto& c = r.candidates[static_cast<std::size_t>(i)];
     models_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(toString(c.model))));

@@ -46,10 +46,11 @@ HeadingDataPage::HeadingDataPage(WizardState& state)
                         bins_->verticalHeader()->defaultSectionSize() + 6);
   status_->setWordWrap(true);
   status_->setTextFormat(Qt::RichText);
+  status_->setMinimumHeight(2 * status_->fontMetrics().lineSpacing() + 4);
   headings_->addSeries(tr("AHRS (calibrated, magnetic)"));
   headings_->addSeries(tr("reference"));
   headings_->setFixedY(0, 360);
-  headings_->setMinimumHeight(260);
+  headings_->setMinimumHeight(240);
 
   auto* row = new QHBoxLayout;
   row->addWidget(new QLabel(tr("Motion"), this));
@@ -106,6 +107,7 @@ void HeadingDataPage::initializePage() {
   s_.headingData.reset();
   binCounts_.fill(0);
   headings_->clearAll();
+  headings_->setFixedX(0, s_.settings.headingSeconds);
   startTime_ = -1;
   recording_ = true;
   startStop_->setText(tr("Stop recording"));
@@ -133,9 +135,12 @@ void HeadingDataPage::onSamples(DeviceRole role, const std::vector<Sample>& samp
   auto& rec = s_.recording;
   const Calibration cal = s_.fit ? s_.fit->calibration : Calibration{};
   for (const auto& s : samples) {
-    if (startTime_ < 0) startTime_ = s.hostTime;
+    // The first second is dropped: the rig (or the technician) has just changed its motion, and
+    // the attitude filter would start on a jump.
+    if (startTime_ < 0) startTime_ = s.hostTime + 1.0;
     lastTime_ = std::max(lastTime_, s.hostTime);
     const double t = s.hostTime - startTime_;
+    if (t < 0) continue;
     if (role == DeviceRole::Reference) {
       const auto h = reportedHeading(s);
       if (!h || (!rec.tRef.empty() && t <= rec.tRef.back())) continue;
@@ -164,7 +169,7 @@ void HeadingDataPage::tick() {
                                                                      : QColor(245, 200, 200));
   }
   if (!recording_) return;
-  const double elapsed = startTime_ < 0 ? 0 : lastTime_ - startTime_;
+  const double elapsed = startTime_ < 0 ? 0 : std::max(0.0, lastTime_ - startTime_);
   progress_->setValue(static_cast<int>(elapsed));
   if (elapsed >= s_.settings.headingSeconds) stopRecording();
 }

@@ -17,8 +17,9 @@ namespace magcal::ui {
 
 TrainPage::TrainPage(WizardState& state)
     : s_(state),
-      loss_(new TimeChart(tr("Training loss (mean squared correction error)"), tr("epoch"),
-                          tr("MSE (deg^2)"), this)),
+      // The trainer's loss is on targets scaled by their RMS: 1 means no better than no correction.
+      loss_(new TimeChart(tr("Training loss (correction MSE relative to the uncorrected error)"),
+                          tr("epoch"), tr("relative MSE (1 = uncorrected)"), this)),
       table_(new QTableWidget(0, 5, this)),
       status_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -159,7 +160,7 @@ void TrainPage::finished() {
   s_.choice = evaluation::chooseHeadingMethod(*s_.selection, *s_.comparison, choice);
   const auto& r = s_.models->report;
   status_->setText(
-      tr("Trained %1 epochs (%2): training MSE %3, validation MSE %4 deg^2. Held out: %5 test "
+      tr("Trained %1 epochs (%2): relative training MSE %3, validation MSE %4. Held out: %5 test "
          "samples of %6 (train %7, validation %8). %9.")
           .arg(r.epochs)
           .arg(QString::fromStdString(r.stopReason))

@@ -1,5 +1,3 @@
-#include <QAbstractSeries>
-#include <QChart>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -12,6 +10,8 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QScatterSeries>
 #include <cmath>
 
 #include "core/evaluation/method_choice.h"
@@ -22,12 +22,21 @@
 namespace magcal::ui {
 namespace {
 
-// The three methods shown side by side; the order of the plot series and table columns.
+// The three methods shown side by side, in the order of the table rows and columns.
 const std::array<const char*, 3> kMethods{"network", "deviation_table", "none"};
+// Plot series order: drawn in this order, so the network's points lie on top.
+const std::array<const char*, 3> kPlotOrder{"none", "deviation_table", "network"};
 
 QString methodLabel(const std::string& m) {
   if (m == "deviation_table") return ValidatePage::tr("deviation table");
   if (m == "none") return ValidatePage::tr("no correction");
+  return QString::fromStdString(m);
+}
+
+// Narrow column headers of the bin table.
+QString shortLabel(const std::string& m) {
+  if (m == "deviation_table") return ValidatePage::tr("dev. table");
+  if (m == "none") return ValidatePage::tr("none");
   return QString::fromStdString(m);
 }
 
@@ -68,7 +77,7 @@ ValidatePage::ValidatePage(WizardState& state)
       settings.value(kMaxKey, s_.settings.validateMaxLimitDeg).toDouble();
   s_.settings.choiceMarginDeg = settings.value(kMarginKey, s_.settings.choiceMarginDeg).toDouble();
 
-  for (const char* m : kMethods) errorPlot_->addSeries(methodLabel(m), true);
+  for (const char* m : kPlotOrder) errorPlot_->addSeries(methodLabel(m), true);
   errorPlot_->setFixedX(0, 360);
   errorPlot_->setMinimumSize(420, 250);
   for (auto* spin : {rmsLimit_, maxLimit_, margin_}) {
@@ -82,6 +91,7 @@ ValidatePage::ValidatePage(WizardState& state)
   verdict_->setWordWrap(true);
   verdict_->setTextFormat(Qt::RichText);
   verdict_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  verdict_->setMinimumHeight(4 * verdict_->fontMetrics().lineSpacing() + 4);
 
   summary_->setHorizontalHeaderLabels({tr("method"), tr("validation RMS\n(chooses)"),
                                        tr("test RMS\n(judges)"), tr("test max\n|error|"),
@@ -89,20 +99,27 @@ ValidatePage::ValidatePage(WizardState& state)
   summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   summary_->verticalHeader()->hide();
   summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  summary_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   summary_->verticalHeader()->setDefaultSectionSize(24);
-  summary_->setFixedHeight(summary_->horizontalHeader()->sizeHint().height() + 3 * 24 + 4);
+  // Two-line headers: their height is set, not left to a size hint taken before the page shows.
+  const int header = 2 * fontMetrics().lineSpacing() + 10;
+  summary_->horizontalHeader()->setFixedHeight(header);
+  summary_->setFixedHeight(header + 3 * 24 + 2 * summary_->frameWidth() + 2);
 
   QStringList head{tr("heading\n(deg)"), tr("N\n(blocks)")};
   for (const char* m : kMethods)
     for (const QString& f : {tr("mean"), tr("RMS"), tr("max")})
-      head << methodLabel(m) + QLatin1Char('\n') + f;
+      head << shortLabel(m) + QLatin1Char('\n') + f;
   bins_->setHorizontalHeaderLabels(head);
   bins_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   bins_->verticalHeader()->hide();
   bins_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  bins_->verticalHeader()->setDefaultSectionSize(20);
+  bins_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  bins_->verticalHeader()->setMinimumSectionSize(18);
+  bins_->verticalHeader()->setDefaultSectionSize(21);
   bins_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  bins_->setFixedHeight(bins_->horizontalHeader()->sizeHint().height() + 12 * 20 + 4);
+  bins_->horizontalHeader()->setFixedHeight(header);
+  bins_->setFixedHeight(header + 12 * 21 + 2 * bins_->frameWidth() + 2);
 
   auto* limits = new QFormLayout;
   limits->addRow(tr("Limit, RMS of 1 s block means"), rmsLimit_);
@@ -157,8 +174,8 @@ void ValidatePage::initializePage() {
   if (!s_.comparison || !s_.models || !s_.headingData) return;
   fillBins();
   const auto& data = *s_.headingData;
-  for (std::size_t k = 0; k < kMethods.size(); ++k) {
-    const auto corrected = evaluation::correctedHeadingDeg(data, *s_.models, kMethods[k]);
+  for (std::size_t k = 0; k < kPlotOrder.size(); ++k) {
+    const auto corrected = evaluation::correctedHeadingDeg(data, *s_.models, kPlotOrder[k]);
     QVector<QPointF> points;
     for (std::size_t j = 0; j < s_.split.test.size(); j += 3) {
       const std::size_t i = s_.split.test[j];
@@ -231,8 +248,19 @@ void ValidatePage::evaluate() {
       f.setBold(chosen);
       summary_->item(row, col)->setFont(f);
     }
-    errorPlot_->chart()->series().at(row)->setName(methodLabel(kMethods[k]) +
-                                                   (chosen ? tr(" (chosen)") : QString()));
+  }
+  // The chosen method's points stand out; the others stay visible but pale.
+  for (std::size_t k = 0; k < kPlotOrder.size(); ++k) {
+    const bool chosen = choice.method == kPlotOrder[k];
+    auto* series =
+        qobject_cast<QtCharts::QScatterSeries*>(errorPlot_->chart()->series().value(int(k)));
+    if (!series) continue;
+    series->setName(methodLabel(kPlotOrder[k]) + (chosen ? tr(" (chosen)") : QString()));
+    series->setMarkerSize(chosen ? 7.0 : 5.0);
+    QColor colour = series->color();
+    colour.setAlpha(chosen ? 255 : 90);
+    series->setColor(colour);
+    series->setBorderColor(colour);
   }
 
   QString text = choice.pass ? tr("<b style='color:#2ca02c'>PASS</b>")

@@ -70,9 +70,13 @@ WritePage::WritePage(WizardState& state)
   compare_->setVerticalHeaderLabels(rows);
   compare_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   compare_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  compare_->verticalHeader()->setDefaultSectionSize(22);
+  compare_->setMinimumHeight(compare_->horizontalHeader()->sizeHint().height() + 13 * 22 + 6);
   log_->setReadOnly(true);
   result_->setWordWrap(true);
   result_->setTextFormat(Qt::RichText);
+  result_->setMinimumHeight(2 * result_->fontMetrics().lineSpacing() + 4);
+  log_->setMinimumHeight(5 * log_->fontMetrics().lineSpacing());
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(writeButton_, 0, Qt::AlignLeft);
   layout->addWidget(busy_);
@@ -91,7 +95,10 @@ void WritePage::initializePage() {
           ? tr("Ready to write the %1 calibration%2.")
                 .arg(QString::fromStdString(toString(s_.fit->model)))
                 .arg(s_.chosenMethod == QLatin1String("network") ? tr(" and the heading network")
-                                                                 : QString())
+                     : s_.chosenMethod == QLatin1String("deviation_table")
+                         ? tr("; the chosen deviation table has no place on the device and goes "
+                              "into the calibration file")
+                         : tr("; validation chose no heading correction"))
           : tr("<b style='color:#d62728'>Validation has not passed: nothing can be written.</b>"));
 }
 
