@@ -87,6 +87,8 @@ FitResult resultOf(const std::vector<Eigen::Vector3d>& samples, const FitOptions
   a.downweighted = dip.downweighted;
   a.verticalSigma = dip.sigmaVertical * scale;
   a.horizontalSigma = dip.sigmaHorizontal * scale;
+  a.verticalCorrelation = dip.correlationVertical;
+  a.horizontalCorrelation = dip.correlationHorizontal;
   for (auto& w : r.verdict.warnings)
     if (w.rfind("narrow tilt", 0) == 0) {
       std::ostringstream s;

@@ -74,6 +74,9 @@ struct AccelerometerAlignment {
   double gravity = 0.0;            ///< median |a|, accelerometer units
   std::size_t downweighted = 0;    ///< samples down-weighted (dynamic acceleration, robust)
   double verticalSigma = 0.0, horizontalSigma = 0.0;  ///< residual noise of r_v, r_h found
+  /// Correlation time of r_v, r_h in samples (1: independent); the covariance counts that many
+  /// consecutive samples as one.
+  double verticalCorrelation = 1.0, horizontalCorrelation = 1.0;
 };
 
 struct Verdict {

@@ -76,6 +76,40 @@ class Reader {
   std::string source_;
 };
 
+// Optional block (written when the joint dip fit was used; files without it read as before).
+void readAlignment(const Reader& r, const json& j, FitResult& f) {
+  const std::string k = "accelerometer_alignment";
+  AccelerometerAlignment& a = f.accelerometerAlignment;
+  a.used = true;
+  a.rotation = r.mat3(r.get(j, "rotation", k), k + ".rotation");
+  if (!((a.rotation.transpose() * a.rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6) ||
+      !(a.rotation.determinant() > 0))
+    r.fail(k + ".rotation", "expected a rotation matrix (orthonormal, determinant +1)");
+  a.rotationDeg = r.vec3(r.get(j, "rotation_deg", k), k + ".rotation_deg");
+  a.rotationSigmaDeg = r.vec3(r.get(j, "rotation_sigma_deg", k), k + ".rotation_sigma_deg");
+  a.dipDeg = r.number(j, "dip_deg", k);
+  if (a.dipDeg < 0 || a.dipDeg > 90) r.fail(k + ".dip_deg", "must be 0..90");
+  a.dipSigmaDeg = r.number(j, "dip_sigma_deg", k);
+  a.verticalComponent = r.number(j, "vertical_component", k);
+  a.gravity = r.number(j, "gravity", k);
+  if (j.contains("downweighted")) {
+    const double d = r.number(j["downweighted"], k + ".downweighted");
+    if (d < 0 || d != std::floor(d)) r.fail(k + ".downweighted", "expected a count");
+    a.downweighted = static_cast<std::size_t>(d);
+  }
+  const auto& s = r.get(j, "residual_sigma", k);
+  a.verticalSigma = r.number(s, "vertical", k + ".residual_sigma");
+  a.horizontalSigma = r.number(s, "horizontal", k + ".residual_sigma");
+  if (j.contains("correlation_samples")) {
+    const auto& c = j["correlation_samples"];
+    a.verticalCorrelation = r.number(c, "vertical", k + ".correlation_samples");
+    a.horizontalCorrelation = r.number(c, "horizontal", k + ".correlation_samples");
+  }
+  if (a.rotationSigmaDeg.minCoeff() < 0 || a.dipSigmaDeg < 0 || a.verticalSigma < 0 ||
+      a.horizontalSigma < 0 || a.verticalCorrelation < 1 || a.horizontalCorrelation < 1)
+    r.fail(k, "sigmas must be non-negative and correlation times at least 1");
+}
+
 }  // namespace
 
 json toJson(const CalibrationFile& file) {
@@ -122,6 +156,19 @@ json toJson(const CalibrationFile& file) {
        {{"alpha", p.alphaSigmaDeg}, {"beta", p.betaSigmaDeg}, {"gamma", p.gammaSigmaDeg}}},
       {"upper_triangular", mat(p.upperTriangular)},
       {"rotation_to_symmetric", mat(p.rotationToSymmetric)}};
+  if (const AccelerometerAlignment& a = f.accelerometerAlignment; a.used)
+    j["accelerometer_alignment"] = {
+        {"rotation", mat(a.rotation)},
+        {"rotation_deg", vec(a.rotationDeg)},
+        {"rotation_sigma_deg", vec(a.rotationSigmaDeg)},
+        {"dip_deg", a.dipDeg},
+        {"dip_sigma_deg", a.dipSigmaDeg},
+        {"vertical_component", a.verticalComponent},
+        {"gravity", a.gravity},
+        {"downweighted", a.downweighted},
+        {"residual_sigma", {{"vertical", a.verticalSigma}, {"horizontal", a.horizontalSigma}}},
+        {"correlation_samples",
+         {{"vertical", a.verticalCorrelation}, {"horizontal", a.horizontalCorrelation}}}};
   j["verdict"] = {
       {"pass", f.verdict.pass}, {"reasons", f.verdict.reasons}, {"warnings", f.verdict.warnings}};
   json candidates = json::array();
@@ -239,6 +286,7 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
   if (p.contains("rotation_to_symmetric"))
     f.physical.rotationToSymmetric =
         r.mat3(p["rotation_to_symmetric"], "physical.rotation_to_symmetric");
+  if (j.contains("accelerometer_alignment")) readAlignment(r, j["accelerometer_alignment"], f);
   const auto& v = r.get(j, "verdict", "");
   f.verdict.pass = r.boolean(r.get(v, "pass", "verdict"), "verdict.pass");
   f.verdict.reasons = r.strings(r.get(v, "reasons", "verdict"), "verdict.reasons");

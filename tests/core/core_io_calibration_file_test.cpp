@@ -1,6 +1,7 @@
 // The calibration file: a full round trip, validation messages, atomic writes.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 
@@ -135,6 +136,71 @@ TEST(CalibrationFileTest, ValidationNamesTheKey) {
   j = good;
   j["field_strength"] = "50";
   EXPECT_EQ(error(j), "cal.json: key 'field_strength': expected a number");
+}
+
+// The joint dip fit's accelerometer alignment travels in an optional block; a file without it
+// (written before it existed) still reads, with the alignment unused.
+TEST(CalibrationFileTest, AccelerometerAlignmentRoundTripsAndIsOptional) {
+  auto original = sample();
+  EXPECT_FALSE(toJson(original).contains("accelerometer_alignment"));  // not used: not written
+  const auto old = calibrationFromJson(toJson(original), "old.json");
+  EXPECT_FALSE(old.fit.accelerometerAlignment.used);
+
+  auto& a = original.fit.accelerometerAlignment;
+  a.used = true;
+  const Eigen::Vector3d r(0.01, -0.105, 0.04);  // rad
+  a.rotation = Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+  a.rotationDeg = r * 57.29577951308232;
+  a.rotationSigmaDeg = {1.84, 1.29, 2.57};
+  a.dipDeg = 68.98;
+  a.dipSigmaDeg = 0.70;
+  a.verticalComponent = -41.2;
+  a.gravity = 0.998;
+  a.downweighted = 711;
+  a.verticalSigma = 0.83;
+  a.horizontalSigma = 0.65;
+  a.verticalCorrelation = 836.3;
+  a.horizontalCorrelation = 261.6;
+  const auto dir = tempDir();
+  const auto path = (dir / "dip.json").string();
+  writeCalibrationFile(path, original);
+  const auto j = nlohmann::json::parse(std::ifstream(path));
+  ASSERT_TRUE(j.contains("accelerometer_alignment"));
+  EXPECT_EQ(j["accelerometer_alignment"]["dip_deg"], 68.98);
+  EXPECT_EQ(j["accelerometer_alignment"]["residual_sigma"]["horizontal"], 0.65);
+  const auto back = readCalibrationFile(path);
+  const auto& b = back.fit.accelerometerAlignment;
+  EXPECT_TRUE(b.used);
+  EXPECT_LT((b.rotation - a.rotation).norm(), 1e-15);
+  EXPECT_LT((b.rotationDeg - a.rotationDeg).norm(), 1e-12);
+  EXPECT_LT((b.rotationSigmaDeg - a.rotationSigmaDeg).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(b.dipDeg, 68.98);
+  EXPECT_DOUBLE_EQ(b.dipSigmaDeg, 0.70);
+  EXPECT_DOUBLE_EQ(b.verticalComponent, -41.2);
+  EXPECT_DOUBLE_EQ(b.gravity, 0.998);
+  EXPECT_EQ(b.downweighted, 711u);
+  EXPECT_DOUBLE_EQ(b.verticalSigma, 0.83);
+  EXPECT_DOUBLE_EQ(b.horizontalSigma, 0.65);
+  EXPECT_DOUBLE_EQ(b.verticalCorrelation, 836.3);
+  EXPECT_DOUBLE_EQ(b.horizontalCorrelation, 261.6);
+  fs::remove_all(dir);
+
+  // Validation names the key inside the block.
+  const auto good = toJson(original);
+  auto bad = good;
+  bad["accelerometer_alignment"]["rotation"][0][0] = 2.0;
+  EXPECT_NE(error(bad).find("key 'accelerometer_alignment.rotation': expected a rotation matrix"),
+            std::string::npos)
+      << error(bad);
+  bad = good;
+  bad["accelerometer_alignment"].erase("dip_deg");
+  EXPECT_EQ(error(bad), "cal.json: key 'accelerometer_alignment.dip_deg': missing");
+  bad = good;
+  bad["accelerometer_alignment"]["dip_deg"] = 120;
+  EXPECT_EQ(error(bad), "cal.json: key 'accelerometer_alignment.dip_deg': must be 0..90");
+  bad = good;
+  bad["accelerometer_alignment"]["residual_sigma"]["vertical"] = -1;
+  EXPECT_NE(error(bad).find("non-negative"), std::string::npos) << error(bad);
 }
 
 TEST(CalibrationFileTest, SyntaxErrorsNameTheLine) {
