@@ -3,11 +3,13 @@
 // Xvfb (`xvfb-run -a -s "-screen 0 1600x1000x24" bench_view`); the figures are Mesa llvmpipe
 // (software OpenGL on the CPU), not a GPU.
 #include <benchmark/benchmark.h>
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkProp.h>
 #include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -89,7 +91,11 @@ void BM_RenderStill(benchmark::State& state) {
   for (auto _ : state) f.frame();
   reportFps(state);
 }
-BENCHMARK(BM_RenderStill)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderStill)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 void BM_RenderOrbit(benchmark::State& state) {
   Fixture f(static_cast<std::size_t>(state.range(0)));
@@ -98,8 +104,13 @@ void BM_RenderOrbit(benchmark::State& state) {
     f.frame();
   }
   reportFps(state);
+  state.counters["drawn"] = static_cast<double>(f.scene.drawnPointCount());
 }
-BENCHMARK(BM_RenderOrbit)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderOrbit)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 // A batch of new samples on a 100k cloud until it is drawn: what the view's 30 Hz timer does on a
 // tick (4 samples = a 120 Hz stream). Arrival-to-visible adds up to one timer interval (33 ms).
@@ -113,7 +124,12 @@ void BM_AppendLatency(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(f.scene.pointCount());
 }
-BENCHMARK(BM_AppendLatency)->Arg(4)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AppendLatency)
+    ->Arg(4)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 // Where an orbiting frame's time goes: the same frame with one prop of the scene hidden.
 void BM_RenderOrbitWithout(benchmark::State& state) {
@@ -133,6 +149,46 @@ void BM_RenderOrbitWithout(benchmark::State& state) {
   }
   reportFps(state);
 }
-BENCHMARK(BM_RenderOrbitWithout)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderOrbitWithout)
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
+}  // namespace
+namespace {
+void BM_Experiment(benchmark::State& state) {
+  const int mode = static_cast<int>(state.range(0));
+  Fixture f(mode == 1 ? 25000 : 100000);
+  vtkPropCollection* props = f.scene.renderer()->GetViewProps();
+  auto* cloud = vtkActor::SafeDownCast(props->GetItemAsObject(0));
+  if (mode == 0) cloud->GetProperty()->SetPointSize(1);
+  if (mode == 2 || mode == 3) {
+    for (int i = 1; i < props->GetNumberOfItems(); ++i)
+      vtkProp::SafeDownCast(props->GetItemAsObject(i))->VisibilityOff();
+  }
+  if (mode == 3) cloud->VisibilityOff();
+  if (mode == 4) f.scene.renderer()->GradientBackgroundOff();
+  if (mode == 5) {
+    for (int i = 2; i < 4; ++i)
+      vtkActor::SafeDownCast(props->GetItemAsObject(i))->GetProperty()->SetOpacity(1.0);
+  }
+  if (mode == 6) {
+    vtkActor::SafeDownCast(props->GetItemAsObject(2))
+        ->GetProperty()
+        ->SetRepresentationToWireframe();
+    vtkActor::SafeDownCast(props->GetItemAsObject(2))->GetProperty()->SetOpacity(1.0);
+    vtkActor::SafeDownCast(props->GetItemAsObject(3))->GetProperty()->SetOpacity(1.0);
+  }
+  for (auto _ : state) {
+    f.scene.renderer()->GetActiveCamera()->Azimuth(2.0);
+    f.frame();
+  }
+  reportFps(state);
+}
+BENCHMARK(BM_Experiment)
+    ->DenseRange(0, 6)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 }  // namespace

@@ -2,7 +2,8 @@
 // The 3-D view: raw samples as a point cloud, the fitted ellipsoid, the calibrated samples on their
 // sphere, axes in the sample unit, the 100-region coverage sphere and the current sample.
 // VTK lives only in point_cloud_view_vtk.cpp (pimpl), so including this header stays cheap.
-// New points are buffered and drawn by a 30 Hz timer, so feeding 1 kHz streams costs no renders.
+// New points are buffered and drawn by a 30 Hz timer, so feeding 1 kHz streams costs no renders;
+// past 12k points only points in still-empty voxels are drawn (see point_cloud_view_scene.cpp).
 #include <Eigen/Core>
 #include <QWidget>
 #include <array>
@@ -39,6 +40,8 @@ class PointCloudView : public QWidget {
   void resetView();
 
   [[nodiscard]] std::size_t pointCount() const;
+  /// Points handed to VTK by the last timer tick: all up to a budget, then one per voxel.
+  [[nodiscard]] std::size_t drawnPointCount() const;
   /// Renders now (normally the timer does) and returns the frame; used for screenshots.
   [[nodiscard]] QImage renderImage();
   /// Seconds per frame of the last `frames` synchronous renders (benchmarks the >= 30 fps goal).

@@ -20,6 +20,9 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 #include "core/calibration/coverage.h"
 
@@ -27,16 +30,23 @@ namespace magcal::ui {
 
 namespace {
 
-// A growing cloud of vertices: points and one vertex cell each, appended without rebuilding.
+// A growing cloud of vertices: points and one vertex cell each, appended in place. Software
+// OpenGL spends ~0.6 us per drawn point per frame, so past kBudget points the cloud draws only
+// points that land in an empty voxel (1/64 of the cloud's extent): on screen that still reads as
+// a dense cloud, and every newly covered region appears at once.
 struct Cloud {
+  static constexpr vtkIdType kBudget = 12000;
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> verts;
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
+  double voxel = 0;  // 0 while every point is drawn
+  std::unordered_set<std::uint64_t> occupied;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
 
   Cloud(double r, double g, double b, float size) {
-    points->SetDataTypeToDouble();
+    points->SetDataTypeToFloat();  // what OpenGL takes: no conversion on upload
     poly->SetPoints(points);
     poly->SetVerts(verts);
     mapper->SetInputData(poly);
@@ -45,20 +55,54 @@ struct Cloud {
     actor->GetProperty()->SetPointSize(size);
     actor->GetProperty()->SetRenderPointsAsSpheres(false);
   }
+  std::uint64_t key(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d q = ((p - lo) / voxel).array().floor();
+    auto c = [](double v) {
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(v) & 0x1fffff);
+    };
+    return c(q.x()) | c(q.y()) << 21 | c(q.z()) << 42;
+  }
   void add(const Eigen::Vector3d& p) {
+    if (voxel > 0) {
+      if (!occupied.insert(key(p)).second) return;
+    } else {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
     vtkIdType id = points->InsertNextPoint(p.x(), p.y(), p.z());
     verts->InsertNextCell(1, &id);
+    grown = true;
+    if (voxel == 0 && id + 1 >= kBudget) startThinning();
+  }
+  void startThinning() {
+    voxel = std::max(1e-9, (hi - lo).maxCoeff() / 64.0);
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
+      double x[3];
+      points->GetPoint(i, x);
+      occupied.insert(key(Eigen::Vector3d(x[0], x[1], x[2])));
+    }
   }
   void reset() {
     points->Reset();
     verts->Reset();
+    voxel = 0;
+    occupied.clear();
+    lo = Eigen::Vector3d::Constant(HUGE_VAL);
+    hi = -lo;
     changed();
   }
+  [[nodiscard]] bool thinned() const { return voxel > 0; }
+  // The mapper re-uploads the whole cloud when it is modified, so only say so when it grew.
   void changed() {
     points->Modified();
     verts->Modified();
     poly->Modified();
+    grown = false;
   }
+  void uploadIfGrown() {
+    if (grown) changed();
+  }
+  bool grown = false;
 };
 
 // Colour of a coverage region by its count, as MotionCal weighs gaps: empty, one sample, enough.
@@ -116,8 +160,8 @@ PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
 
   // Coverage sphere: fine enough that every one of the 100 regions gets several cells.
   d_->coverageSource->SetRadius(1.0);
-  d_->coverageSource->SetThetaResolution(90);
-  d_->coverageSource->SetPhiResolution(45);
+  d_->coverageSource->SetThetaResolution(60);
+  d_->coverageSource->SetPhiResolution(30);
   d_->coverageSource->Update();
   d_->coverageMapper->SetInputData(d_->coverageSource->GetOutput());
   d_->coverage->SetMapper(d_->coverageMapper);
@@ -151,7 +195,16 @@ PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
 
 PointCloudScene::~PointCloudScene() = default;
 
-void PointCloudScene::attach(vtkRenderWindow* window) { window->AddRenderer(d_->renderer); }
+void PointCloudScene::attach(vtkRenderWindow* window) {
+  window->AddRenderer(d_->renderer);
+  // Software OpenGL (llvmpipe) pays per pixel and per sample: 8x MSAA (VTK's default) alone cost
+  // most of the frame, and 3-pixel points need no antialiasing to be readable.
+  window->SetMultiSamples(0);
+  window->SetPointSmoothing(0);
+  window->SetLineSmoothing(0);
+  window->SetPolygonSmoothing(0);
+  d_->renderer->SetUseDepthPeeling(0);
+}
 
 vtkRenderer* PointCloudScene::renderer() const { return d_->renderer; }
 
@@ -250,9 +303,14 @@ void PointCloudScene::resetCamera() { d_->cameraPlaced = false; }
 
 std::size_t PointCloudScene::pointCount() const { return d_->rawValues.size(); }
 
+std::size_t PointCloudScene::drawnPointCount() const {
+  const Cloud& shown = d_->showCalibrated && d_->calibration ? d_->calibrated : d_->raw;
+  return static_cast<std::size_t>(shown.points->GetNumberOfPoints());
+}
+
 void PointCloudScene::prepareFrame() {
-  d_->raw.changed();
-  d_->calibrated.changed();
+  d_->raw.uploadIfGrown();
+  d_->calibrated.uploadIfGrown();
   // Axes span what is shown: the cloud and the spheres, so units and scale are always readable.
   double bounds[6];
   d_->renderer->ComputeVisiblePropBounds(bounds);

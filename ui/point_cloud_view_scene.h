@@ -44,6 +44,8 @@ class PointCloudScene {
   /// grows); call right before Render().
   void prepareFrame();
   [[nodiscard]] std::size_t pointCount() const;
+  /// Points of the shown cloud actually drawn: all up to a budget, then one per occupied voxel.
+  [[nodiscard]] std::size_t drawnPointCount() const;
 
  private:
   struct Internals;

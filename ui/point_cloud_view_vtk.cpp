@@ -22,7 +22,10 @@
 namespace magcal::ui {
 
 void prepareOpenGlFormat() {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  // No multisampling: see PointCloudScene::attach.
+  QSurfaceFormat format = QVTKOpenGLNativeWidget::defaultFormat();
+  format.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(format);
 }
 
 struct PointCloudView::Internals {
@@ -118,6 +121,8 @@ void PointCloudView::resetView() {
 std::size_t PointCloudView::pointCount() const {
   return d_->scene.pointCount() + d_->pending.size();
 }
+
+std::size_t PointCloudView::drawnPointCount() const { return d_->scene.drawnPointCount(); }
 
 void PointCloudView::flush() {
   if (!d_->pending.empty()) {
