@@ -126,8 +126,10 @@ std::unique_ptr<DeviceLink> openSimulatedLink(const DeviceChoice& choice,
 }
 
 std::unique_ptr<DeviceLink> openReplayLink(const DeviceChoice& choice, const std::string& path,
-                                           std::size_t port, double speed) {
-  return startLink(choice, std::make_unique<device::ReplayTransport>(path, port, speed), nullptr);
+                                           std::size_t port, double speed,
+                                           std::chrono::steady_clock::time_point start) {
+  return startLink(choice, std::make_unique<device::ReplayTransport>(path, port, speed, start),
+                   nullptr);
 }
 
 }  // namespace magcal::ui

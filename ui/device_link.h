@@ -2,6 +2,7 @@
 // One open device as the GUI sees it: a device::StreamReader thread fills a queue; take() empties
 // it without waiting. Writing a calibration goes through device/writeback on the same stream and
 // is meant to run on a worker thread (it waits for the device's answers).
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -64,7 +65,9 @@ std::unique_ptr<DeviceLink> openSimulatedLink(const DeviceChoice& choice,
                                               std::shared_ptr<SimulatedRig> rig);
 /// Plays port `port` of a raw recording at `speed` (1 real time, k faster, 0 as fast as read);
 /// throws magcal::InputError naming the file when it is not a recording.
+/// Ports opened with one `start` keep their relative timing.
 std::unique_ptr<DeviceLink> openReplayLink(const DeviceChoice& choice, const std::string& path,
-                                           std::size_t port, double speed);
+                                           std::size_t port, double speed,
+                                           std::chrono::steady_clock::time_point start);
 
 }  // namespace magcal::ui

@@ -176,13 +176,15 @@ void DeviceSession::startReplay(const QString& path, double speed) {
   for (auto& l : links_) l.reset();
   rig_.reset();
   replayPath_ = path;
+  // One time origin for both ports, so the AHRS and reference keep their recorded offsets.
+  const auto start = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
   for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
     const std::size_t i = index(role);
     LinkStatus s;
     if (i < ports.size() && !ports[i].protocol.empty()) {
       const DeviceChoice c{QString::fromStdString(ports[i].protocol),
                            QStringLiteral("replay:") + path, 115200};
-      links_[i] = openReplayLink(c, path.toStdString(), i, speed);
+      links_[i] = openReplayLink(c, path.toStdString(), i, speed, start);
       s = links_[i]->status();
     } else {
       s.detail = tr("not in the recording");

@@ -36,6 +36,8 @@ class DeviceSession : public QObject {
   [[nodiscard]] LinkStatus status(DeviceRole role) const;
   [[nodiscard]] bool isStreaming(DeviceRole role) const;
   [[nodiscard]] DeviceLink* link(DeviceRole role) const;
+  /// Emits what the links have decoded so far now, instead of at the next 30 Hz tick.
+  void flush() { poll(); }
   /// What connectDevice() was last given for the role (also after a disconnect or loss), so
   /// "Reconnect" reopens the same device.
   [[nodiscard]] std::optional<DeviceChoice> lastChoice(DeviceRole role) const;

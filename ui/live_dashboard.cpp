@@ -30,10 +30,10 @@ namespace magcal::ui {
 
 namespace {
 constexpr double kChartWindow = 60.0;   // s of history in the time charts
-constexpr double kPairTolerance = 0.1;  // s: a reference heading older than this is not compared
+constexpr double kPairTolerance = 0.1;  // s: reference samples further apart are not interpolated
 }  // namespace
 
-LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent) {
+LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairTolerance) {
   view_ = new PointCloudView(this);
   field_ = new TimeChart(tr("Field magnitude |B|"), tr("time (s)"), tr("|B| (uT)"), this);
   dip_ = new TimeChart(tr("Dip angle"), tr("time (s)"), tr("dip (deg)"), this);
@@ -172,8 +172,7 @@ void LiveDashboard::clear() {
   stats_.clear();
   t0_ = -1.0;
   ahrsCount_ = pairedCount_ = refCount_ = decimate_ = 0;
-  lastRefHeading_.reset();
-  lastRefTime_ = -1e9;
+  pairing_.clear();
 }
 
 void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& samples) {
@@ -183,8 +182,7 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
     if (role == DeviceRole::Reference) {
       ++refCount_;
       if (auto h = reportedHeading(s)) {
-        lastRefHeading_ = h;
-        lastRefTime_ = s.hostTime;
+        pairing_.addReference(s.hostTime, *h);
         heading_->append(headRef_, t, *h);
       }
       continue;
@@ -209,13 +207,14 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
     if (!h) h = reportedHeading(s);
     if (!h) continue;
     heading_->append(headAhrs_, t, *h);
-    if (lastRefHeading_ && std::abs(s.hostTime - lastRefTime_) < kPairTolerance) {
-      const double e = heading::wrap180(*h - *lastRefHeading_);
-      error_->append(errSeries_, t, e);
-      errorVsHeading_->append(errVsHead_, *lastRefHeading_, e);
-      stats_.add(t, *lastRefHeading_, e);
-      ++pairedCount_;
-    }
+    pairing_.addAhrs(s.hostTime, *h);
+  }
+  for (const auto& p : pairing_.take()) {
+    const double t = p.time - t0_;
+    error_->append(errSeries_, t, p.errorDeg);
+    errorVsHeading_->append(errVsHead_, p.refDeg, p.errorDeg);
+    stats_.add(t, p.refDeg, p.errorDeg);
+    ++pairedCount_;
   }
 }
 
@@ -253,7 +252,10 @@ void LiveDashboard::attachSession(DeviceSession* session) {
 
 void LiveDashboard::startRecording(const QString& path) {
   if (!session_) return;
-  clear();  // the dashboard's counts and statistics then describe exactly this recording
+  // Samples read before the recorder is attached are shown first and then cleared, so the
+  // dashboard's counts and statistics describe what the file holds.
+  session_->flush();
+  clear();
   recordedSummary_.clear();
   session_->startRecording(path);
   refreshRecordStatus();
@@ -263,6 +265,7 @@ void LiveDashboard::stopRecording() {
   if (!session_ || !session_->recording()) return;
   const QString path = session_->recordingPath();
   session_->stopRecording();
+  session_->flush();  // what was recorded but not yet shown
   try {
     const RecordingSummary r = summarizeRecording(path.toStdString());
     const double seconds = r.ports.empty() ? 0.0 : r.ports[0].lastTime - r.ports[0].firstTime;

@@ -9,6 +9,7 @@
 #include "core/calibration/calibration.h"
 #include "core/common/sample.h"
 #include "ui/device_panel.h"
+#include "ui/heading_pairing.h"
 #include "ui/live_statistics.h"
 
 class QComboBox;
@@ -90,8 +91,7 @@ class LiveDashboard : public QWidget {
   Calibration calibration_;
   ExpectedField expected_;
   LiveStatistics stats_;
-  std::optional<double> lastRefHeading_;
-  double lastRefTime_ = -1e9;
+  HeadingPairing pairing_;
   double t0_ = -1.0;
   std::size_t ahrsCount_ = 0, pairedCount_ = 0, refCount_ = 0, decimate_ = 0;
 };

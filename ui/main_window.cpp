@@ -85,6 +85,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+CalibrationWizard* MainWindow::wizard() const { return wizard_.data(); }
+
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open session..."), this, &MainWindow::openSessionFile, QKeySequence::Open);

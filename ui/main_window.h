@@ -32,7 +32,7 @@ class MainWindow : public QMainWindow {
   }
   [[nodiscard]] DeviceSession* session() const { return session_; }
   /// The wizard window while it is open (nullptr otherwise).
-  [[nodiscard]] CalibrationWizard* wizard() const { return wizard_; }
+  [[nodiscard]] CalibrationWizard* wizard() const;
   /// The session loaded or last saved (what a new wizard starts from).
   [[nodiscard]] const std::optional<SessionFile>& currentSession() const { return current_; }
 

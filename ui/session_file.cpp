@@ -8,6 +8,7 @@
 #include "core/common/input_error.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/io/atomic_write.h"
+#include "core/io/sha256.h"
 #include "ui/device_link.h"
 #include "ui/device_session.h"
 #include "ui/wizard/wizard_state.h"
@@ -171,7 +172,7 @@ SessionFile sessionFromJson(const json& j, const std::string& source) {
   const double version = r.real(j, "version");
   if (version != kSessionFileVersion)
     r.fail("version", "this workstation reads version " + std::to_string(kSessionFileVersion) +
-                          ", the file has " + std::to_string(version));
+                          ", the file has " + j["version"].dump());
   SessionFile s;
   s.createdUtc = r.text(j, "created_utc");
   s.software = r.text(j, "software");
@@ -281,6 +282,9 @@ SessionFile sessionFromWizard(const WizardState& st) {
     file.expectedDeclinationDeg = st.expected.declinationDeg;
     file.provenance.inputFile = "magcal-workstation session";
     file.provenance.sampleCount = st.raw.size();
+    // The fit's input is the accepted samples: their bytes identify it, as a file's hash would.
+    file.provenance.inputSha256 = io::sha256Hex(std::string(
+        reinterpret_cast<const char*>(st.raw.data()), st.raw.size() * sizeof(Eigen::Vector3d)));
     file.provenance.createdUtc = s.createdUtc;
     file.provenance.software = s.software;
     if (st.models) file.headingModel = evaluation::toJson(*st.models);

@@ -8,8 +8,13 @@
 
 namespace magcal::device {
 
-ReplayTransport::ReplayTransport(const std::string& path, std::size_t port, double speed)
+ReplayTransport::ReplayTransport(const std::string& path, std::size_t port, double speed,
+                                 std::optional<std::chrono::steady_clock::time_point> start)
     : reader_(path), port_(port), speed_(speed) {
+  if (start) {
+    start_ = *start;
+    started_ = true;
+  }
   if (port >= reader_.ports().size())
     throw InputError(path, 0,
                      "recording has " + std::to_string(reader_.ports().size()) +

@@ -14,8 +14,11 @@ namespace magcal::device {
 
 class ReplayTransport : public Transport {
  public:
-  /// Throws magcal::InputError if the file is not a recording or has no such port.
-  ReplayTransport(const std::string& path, std::size_t port, double speed);
+  /// Throws magcal::InputError if the file is not a recording or has no such port. `start`: the
+  /// host moment recording time 0 is played at; ports replayed with one start keep their relative
+  /// timing (without it each port starts at its own first read).
+  ReplayTransport(const std::string& path, std::size_t port, double speed,
+                  std::optional<std::chrono::steady_clock::time_point> start = std::nullopt);
 
   [[nodiscard]] std::string name() const override { return name_; }
   std::size_t read(std::uint8_t* buffer, std::size_t capacity, int timeoutMs) override;
