@@ -57,15 +57,26 @@ struct BlockKernel {
     const double b0 = theta(0), b1 = theta(1), b2 = theta(2), radius = theta(3);
     const double w00 = w(0, 0), w01 = w(0, 1), w02 = w(0, 2), w11 = w(1, 1), w12 = w(1, 2),
                  w22 = w(2, 2);
-    // W is symmetric, so W e takes the same six coefficients as W u.
+    // W is symmetric, so W e takes the same six coefficients as W u. The square roots go
+    // through Eigen (no errno), so both loops vectorise; the second recomputes W u rather than
+    // storing it.
     for (int i = 0; i < n; ++i) {
       const double ux = x[i] - b0, uy = y[i] - b1, uz = z[i] - b2;
       const double yx = w00 * ux + w01 * uy + w02 * uz;
       const double yy = w01 * ux + w11 * uy + w12 * uz;
       const double yz = w02 * ux + w12 * uy + w22 * uz;
-      const double norm = std::sqrt(yx * yx + yy * yy + yz * yz);
-      const double ex = yx / norm, ey = yy / norm, ez = yz / norm;
-      res[i] = norm - radius;
+      res[i] = yx * yx + yy * yy + yz * yz;
+    }
+    Eigen::Map<Eigen::ArrayXd> norms(res, n);
+    norms = norms.sqrt();
+    for (int i = 0; i < n; ++i) {
+      const double ux = x[i] - b0, uy = y[i] - b1, uz = z[i] - b2;
+      const double yx = w00 * ux + w01 * uy + w02 * uz;
+      const double yy = w01 * ux + w11 * uy + w12 * uz;
+      const double yz = w02 * ux + w12 * uy + w22 * uz;
+      const double inv = 1.0 / res[i];
+      const double ex = yx * inv, ey = yy * inv, ez = yz * inv;
+      res[i] -= radius;
       jac[0][i] = -(w00 * ex + w01 * ey + w02 * ez);
       jac[1][i] = -(w01 * ex + w11 * ey + w12 * ez);
       jac[2][i] = -(w02 * ex + w12 * ey + w22 * ez);
@@ -81,16 +92,27 @@ struct BlockKernel {
       }
     }
     double cost = 0, ss = 0, wss = 0, wsum = 0;
-    for (int i = 0; i < n; ++i) {
-      double rho, lw;
-      const double r = res[i];
-      loss.eval(r, rho, lw);
-      cost += sw[i] * rho;
-      ss += r * r;
-      wss += sw[i] * lw * r * r;
-      wsum += sw[i] * lw;
-      ne.downweighted += lw < 0.5;
-      wt[i] = sw[i] * lw * loss.invSigma2;
+    if (!loss.robust) {
+      for (int i = 0; i < n; ++i) {
+        const double r2 = res[i] * res[i];
+        ss += r2;
+        wss += sw[i] * r2;
+        wsum += sw[i];
+        wt[i] = sw[i] * loss.invSigma2;
+      }
+      cost = 0.5 * wss * loss.invSigma2;
+    } else {
+      for (int i = 0; i < n; ++i) {
+        double rho, lw;
+        const double r = res[i];
+        loss.eval(r, rho, lw);
+        cost += sw[i] * rho;
+        ss += r * r;
+        wss += sw[i] * lw * r * r;
+        wsum += sw[i] * lw;
+        ne.downweighted += lw < 0.5;
+        wt[i] = sw[i] * lw * loss.invSigma2;
+      }
     }
     ne.cost += cost;
     ne.ss += ss;
@@ -184,8 +206,10 @@ void absResiduals(const SampleColumns& c, std::size_t begin, std::size_t end, co
     const double yx = w00 * ux + w01 * uy + w02 * uz;
     const double yy = w01 * ux + w11 * uy + w12 * uz;
     const double yz = w02 * ux + w12 * uy + w22 * uz;
-    out[i] = std::abs(std::sqrt(yx * yx + yy * yy + yz * yz) - radius);
+    out[i] = yx * yx + yy * yy + yz * yz;
   }
+  Eigen::Map<Eigen::ArrayXd> r(out + begin, static_cast<Eigen::Index>(end - begin));
+  r = (r.sqrt() - radius).abs();  // Eigen's sqrt vectorises (no errno)
 }
 
 double robustSigma(const SampleColumns& c, const Theta& theta, Shape shape) {
