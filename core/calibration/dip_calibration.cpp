@@ -15,7 +15,7 @@ namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 // Cross-validation refits use at most about this many samples (every k-th): consecutive samples
 // are near duplicates, and 5 refits per model stay affordable at large N.
-constexpr std::size_t kRefitSamples = 4000;
+constexpr std::size_t kRefitSamples = 2000;
 
 // De-clustering for the dip fit: only regions holding more than `factor` times the median count
 // of the occupied regions (a unit resting in one pose) share that count's weight. A cap of
@@ -132,13 +132,15 @@ struct HeldOut {
 // Leave one direction-region fold out, refit (warm start, every k-th sample for large N), score
 // both residuals of the held-out fold at that refit.
 HeldOut crossValidate(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
-                      fit::DipFitOptions o, const fit::DipFitted& all,
-                      const std::vector<double>& rest, const DipCandidates& c) {
+                      fit::DipFitOptions o, const fit::Theta& start,
+                      const Eigen::Matrix3d& startRotation, const std::vector<double>& rest,
+                      const DipCandidates& c) {
   HeldOut h;
   const std::size_t n = samples.size();
   const std::size_t stride = std::max<std::size_t>(1, (n + kRefitSamples - 1) / kRefitSamples);
   o.covariance = false;
-  o.startRotation = all.rotation;
+  o.rounds = 1;
+  o.startRotation = startRotation;
   std::vector<double> test(n), trainWeights;
   std::vector<Eigen::Vector3d> trainSamples, trainAcc;
   for (int k = 0; k < c.foldCount; ++k) {
@@ -159,13 +161,16 @@ HeldOut crossValidate(const std::vector<Eigen::Vector3d>& samples, const FitOpti
     }
     if (!any || trainSamples.size() < 12) continue;
     o.weights = &trainWeights;
-    const fit::DipFitted refit = fit::fitWithDip(trainSamples, trainAcc, all.theta, o);
+    const fit::DipFitted refit = fit::fitWithDip(trainSamples, trainAcc, start, o);
     const fit::DipResiduals r = fit::dipResiduals(samples, options.accelerometer, refit, &test);
     h.test.vertical += r.vertical;
     h.test.horizontal += r.horizontal;
     h.test.weight += r.weight;
+    const fit::DipResiduals t = fit::dipResiduals(trainSamples, trainAcc, refit, &trainWeights);
+    h.train.vertical += t.vertical;
+    h.train.horizontal += t.horizontal;
+    h.train.weight += t.weight;
   }
-  h.train = fit::dipResiduals(samples, options.accelerometer, all, rest.empty() ? nullptr : &rest);
   return h;
 }
 }  // namespace
@@ -183,44 +188,46 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
   o.robust = options.robust;
   o.cancelled = options.cancelled;
   const std::size_t m = c.models.size();
+  // The richest model on all data first: it judges the accelerometer, and its rotation warm-
+  // starts the others. A simpler model is fitted on all data only when it is chosen.
   std::vector<fit::DipFitted> dips(m);
   try {
-    for (std::size_t i = m; i-- > 0;) {  // richest first: it judges the accelerometer
-      o.shape = shapeOf(c.models[i]);
-      dips[i] = fit::fitWithDip(samples, options.accelerometer, c.starts[i], o);
-      if (i + 1 != m) continue;
-      // An accelerometer that does not see gravity (motion, wrong time alignment) scatters the
-      // vertical component far beyond the magnetometer noise (and beyond 0.5 % of R, so
-      // noise-free data are not judged by rounding): do not trust it then.
-      const fit::DipFitted& dip = dips[i];
-      const double magSigma = std::max(fullFit.sigmaEstimate, 1e-9 * dip.theta(3));
-      if (dip.sigmaVertical > std::max(4.0 * magSigma, 0.005 * dip.theta(3))) {
-        std::ostringstream s;
-        s.precision(3);
-        s << "accelerometer not used for the dip fit: the field's vertical component scatters by "
-          << dip.sigmaVertical << " " << options.unit << " (magnetometer noise " << magSigma << ")";
-        why = s.str();
-        return std::nullopt;
-      }
-    }
+    o.shape = shapeOf(c.models[m - 1]);
+    dips[m - 1] = fit::fitWithDip(samples, options.accelerometer, c.starts[m - 1], o);
   } catch (const std::invalid_argument& e) {
     why = e.what();
     return std::nullopt;
   }
+  {
+    // An accelerometer that does not see gravity (motion, wrong time alignment) scatters the
+    // vertical component far beyond the magnetometer noise (and beyond 0.5 % of R, so
+    // noise-free data are not judged by rounding): do not trust it then.
+    const fit::DipFitted& dip = dips[m - 1];
+    const double magSigma = std::max(fullFit.sigmaEstimate, 1e-9 * dip.theta(3));
+    if (dip.sigmaVertical > std::max(4.0 * magSigma, 0.005 * dip.theta(3))) {
+      std::ostringstream s;
+      s.precision(3);
+      s << "accelerometer not used for the dip fit: the field's vertical component scatters by "
+        << dip.sigmaVertical << " " << options.unit << " (magnetometer noise " << magSigma << ")";
+      why = s.str();
+      return std::nullopt;
+    }
+  }
+  const Eigen::Matrix3d rotation = dips[m - 1].rotation;
 
   std::vector<ModelCandidate> candidates(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    candidates[i].model = c.models[i];
-    candidates[i].trainRms = fit::dipResiduals(samples, options.accelerometer, dips[i],
-                                               weights.empty() ? nullptr : &weights)
-                                 .rms();
-  }
+  for (std::size_t i = 0; i < m; ++i) candidates[i].model = c.models[i];
+  candidates[m - 1].trainRms = fit::dipResiduals(samples, options.accelerometer, dips[m - 1],
+                                                 weights.empty() ? nullptr : &weights)
+                                   .rms();
   std::size_t chosen = 0;
   if (m > 1 && c.folds && c.foldCount > 1) {
     std::vector<std::string> figures(m);
     for (std::size_t i = 0; i < m; ++i) {
       o.shape = shapeOf(c.models[i]);
-      const HeldOut h = crossValidate(samples, options, o, dips[i], weights, c);
+      const bool richest = i + 1 == m;
+      const HeldOut h = crossValidate(samples, options, o, richest ? dips[i].theta : c.starts[i],
+                                      rotation, weights, c);
       candidates[i].heldOutRms = h.test.rms();
       candidates[i].trainRms = h.train.rms();
       figures[i] = "with the accelerometer's dip: held-out vertical " +
@@ -257,6 +264,11 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
     candidates[chosen].note = "chosen: fitted jointly with the accelerometer's constant dip";
   }
   candidates[chosen].chosen = true;
+  if (chosen + 1 != m) {
+    o.shape = shapeOf(c.models[chosen]);
+    o.startRotation = rotation;
+    dips[chosen] = fit::fitWithDip(samples, options.accelerometer, c.starts[chosen], o);
+  }
   FitResult r =
       resultOf(samples, options, c.models[chosen], fullOptions, dips[chosen], observability);
   r.candidates = std::move(candidates);

@@ -305,7 +305,7 @@ DipFitted fitWithDip(const std::vector<Eigen::Vector3d>& samples,
 
   DipFitted out;
   out.gravity = prep.gravity;
-  const int rounds = 2;  // the second starts at the first one's noise estimate
+  const int rounds = std::max(1, o.rounds);  // each later one starts at the last noise estimate
   int iterations = 0;
   std::string termination = "iteration limit";
   Normal current;

@@ -24,6 +24,7 @@ struct DipFitOptions {
   const std::vector<double>* weights = nullptr;  ///< per sample (de-clustering), nullptr: all 1
   bool robust = false;                           ///< Cauchy on the normalised residuals
   int maxIterations = 60;
+  int rounds = 2;  ///< noise re-estimates; 1 is enough from a warm start (cross-validation)
   Eigen::Matrix3d startRotation = Eigen::Matrix3d::Identity();  ///< warm start of Q
   /// Samples in time order: inflate the data information by the residuals' integrated
   /// autocorrelation time, so N consecutive, correlated samples do not count as N independent.
