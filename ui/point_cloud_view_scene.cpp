@@ -182,6 +182,10 @@ PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
   d_->axes->DrawXGridlinesOn();
   d_->axes->DrawYGridlinesOn();
   d_->axes->DrawZGridlinesOn();
+  // VTK hides titles and labels it judges far or seen edge-on; the unit in the titles must show.
+  d_->axes->SetEnableDistanceLOD(0);
+  d_->axes->SetEnableViewAngleLOD(0);
+  d_->axes->SetScreenSize(12.0);
   for (int i = 0; i < 3; ++i) {
     d_->axes->GetTitleTextProperty(i)->SetColor(0.1, 0.1, 0.1);
     d_->axes->GetLabelTextProperty(i)->SetColor(0.2, 0.2, 0.2);

@@ -1,8 +1,12 @@
 // The main window under Xvfb: it opens, draws a point cloud and the fitted ellipsoid in uT, the
 // live charts and statistics take paired samples, and the 3-D view stays fast with 100k points.
+#include <QElapsedTimer>
 #include <QMenuBar>
 #include <QTabWidget>
+#include <QWizardPage>
+#include <QXmlStreamReader>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -13,6 +17,7 @@
 #include "ui/live_dashboard.h"
 #include "ui/main_window.h"
 #include "ui/point_cloud_view.h"
+#include "ui/wizard/calibration_wizard.h"
 #include "ui_test_support.h"
 
 using magcal::Calibration;
@@ -51,6 +56,37 @@ std::vector<Sample> rotatingSamples(const Truth& truth, int count, double t0, do
     s.acc = q.conjugate() * Eigen::Vector3d(0, 0, -9.81);
     out.push_back(s);
   }
+  return out;
+}
+
+// True if the text holds a CJK ideograph, i.e. it was translated rather than left in English.
+bool hasChinese(const QString& text) {
+  return std::any_of(text.begin(), text.end(),
+                     [](QChar c) { return c.unicode() >= 0x4e00 && c.unicode() <= 0x9fff; });
+}
+
+// "context: source" of every message in a Qt Linguist file without a finished translation.
+QStringList unfinishedMessages(const QString& tsPath) {
+  QFile file(tsPath);
+  if (!file.open(QIODevice::ReadOnly)) return {tsPath + ": cannot be read"};
+  QStringList out;
+  QXmlStreamReader xml(&file);
+  QString context, source;
+  while (!xml.atEnd()) {
+    if (xml.readNext() != QXmlStreamReader::StartElement) continue;
+    if (xml.name() == QLatin1String("name")) {
+      context = xml.readElementText();
+    } else if (xml.name() == QLatin1String("source")) {
+      source = xml.readElementText();
+    } else if (xml.name() == QLatin1String("translation")) {
+      const QString type = xml.attributes().value(QLatin1String("type")).toString();
+      const bool gone = type == QLatin1String("vanished") || type == QLatin1String("obsolete");
+      const QString text = xml.readElementText();
+      if (!gone && (type == QLatin1String("unfinished") || text.trimmed().isEmpty()))
+        out << context + ": " + source;
+    }
+  }
+  if (xml.hasError()) out << tsPath + ": " + xml.errorString();
   return out;
 }
 
@@ -98,6 +134,14 @@ class MainWindowTest : public QObject {
   }
 
   void simplifiedChineseTranslationLoads() {
+    // English titles first, to prove the Chinese ones are translations and not the source text.
+    QStringList englishTitles;
+    {
+      DeviceSession session;
+      CalibrationWizard wizard(&session, ExpectedField{50.0, 64.0, 3.0});
+      for (int id : wizard.pageIds()) englishTitles << wizard.page(id)->title();
+    }
+    QCOMPARE(englishTitles.size(), 8);
     // The .qm is compiled from resources/ui/translations at build time, next to the programs.
     QCOMPARE(installTranslations(QStringLiteral("zh_CN")), QStringLiteral("zh_CN"));
     {
@@ -107,10 +151,41 @@ class MainWindowTest : public QObject {
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       QCOMPARE(window.menuBar()->actions().first()->text(), QString::fromUtf8("文件(&F)"));
       QCOMPARE(window.panel(DeviceRole::Ahrs)->title(), QString::fromUtf8("待校准的 AHRS"));
+      // Every menu and every entry in it (a menu left in English fails here).
+      int entries = 0;
+      for (QAction* menu : window.menuBar()->actions()) {
+        QVERIFY2(hasChinese(menu->text()), qPrintable(menu->text()));
+        QVERIFY(menu->menu() != nullptr);
+        for (QAction* a : menu->menu()->actions()) {
+          if (a->isSeparator()) continue;
+          QVERIFY2(hasChinese(a->text()), qPrintable(menu->text() + " > " + a->text()));
+          ++entries;
+        }
+      }
+      QVERIFY(entries >= 8);
       QTest::qWait(300);
       magcal::test::saveScreenshot(&window, QStringLiteral("main_window_zh_CN"));
     }
+    {
+      DeviceSession session;
+      CalibrationWizard wizard(&session, ExpectedField{50.0, 64.0, 3.0});
+      QVERIFY(hasChinese(wizard.windowTitle()));
+      const QList<int> ids = wizard.pageIds();
+      QCOMPARE(ids.size(), englishTitles.size());
+      for (int i = 0; i < ids.size(); ++i) {
+        const QString title = wizard.page(ids[i])->title();
+        QVERIFY2(hasChinese(title) && title != englishTitles[i], qPrintable(title));
+        QVERIFY2(hasChinese(wizard.page(ids[i])->subTitle()) ||
+                     wizard.page(ids[i])->subTitle().isEmpty(),
+                 qPrintable(wizard.page(ids[i])->subTitle()));
+      }
+    }
     QCOMPARE(installTranslations(QStringLiteral("en")), QStringLiteral("en"));
+    // And the catalogue as a whole: every message lupdate found has a finished translation.
+    const QStringList unfinished = unfinishedMessages(
+        QStringLiteral(MAGCAL_RESOURCES_DIR) + QStringLiteral("/ui/translations/magcal_zh_CN.ts"));
+    QVERIFY2(unfinished.isEmpty(), qPrintable(QString::number(unfinished.size()) +
+                                              " untranslated, e.g. " + unfinished.value(0)));
   }
 
   void pairsReferenceHeadingAndComputesError() {
@@ -155,10 +230,28 @@ class MainWindowTest : public QObject {
     for (const auto& s : samples) view.appendRaw(*s.mag);
     view.setCalibration(truth.cal);
     (void)view.renderImage();
+    QCOMPARE(view.pointCount(), std::size_t(100000));
+    // Past 12k points only still-empty voxels (1/64 of the extent) are drawn: a shell of radius
+    // ~32 voxels has ~13k of them, so the drawn cloud stays between the budget and ~3x it.
+    const std::size_t drawn = view.drawnPointCount();
+    qInfo("100k points: %zu drawn", drawn);
+    QVERIFY2(drawn >= 12000 && drawn < 36000, qPrintable(QString::number(drawn)));
     const double seconds = view.measureRenderSeconds(30);
     qInfo("100k points: %.1f ms per frame (%.0f fps)", seconds * 1e3, 1.0 / seconds);
     // Software OpenGL under Xvfb on a shared machine: the bound is loose, the figure is reported.
     QVERIFY2(seconds < 3.0, qPrintable(QString::number(seconds)));
+
+    // A sample in a region nothing covers yet is drawn by the next timer tick, without a call.
+    QElapsedTimer clock;
+    clock.start();
+    view.appendRaw(truth.cal.hardIron + Eigen::Vector3d(0, 0, 80.0));
+    QTRY_COMPARE_WITH_TIMEOUT(view.drawnPointCount(), drawn + 1, 5000);
+    qInfo("new sample drawn %lld ms after it arrived", static_cast<long long>(clock.elapsed()));
+    // One already covered (same voxel as a drawn one) changes nothing on screen.
+    view.appendRaw(*samples.front().mag);
+    QTest::qWait(100);
+    QCOMPARE(view.drawnPointCount(), drawn + 1);
+    QCOMPARE(view.pointCount(), std::size_t(100002));
   }
 };
 
