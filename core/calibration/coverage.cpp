@@ -58,10 +58,14 @@ int regionByAngles(const Eigen::Vector3d& d) {
 }
 
 // Monotone stand-in for the angle of (x, y) in [0, 2 pi): the "diamond angle" in [0, 4), one
-// division instead of an atan2.
+// division instead of an atan2, and the quadrant from tables instead of branches (random
+// directions would mispredict them half the time).
 double diamondAngle(double x, double y) {
-  if (y >= 0) return x >= 0 ? y / (x + y) : 1.0 - x / (y - x);
-  return x < 0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+  static constexpr double kBase[4] = {0.0, 4.0, 2.0, 2.0};  // by (x < 0, y < 0)
+  static constexpr double kSign[4] = {1.0, -1.0, -1.0, 1.0};
+  const double ax = std::abs(x), ay = std::abs(y);
+  const int quadrant = (x < 0 ? 2 : 0) + (y < 0 ? 1 : 0);
+  return kBase[quadrant] + kSign[quadrant] * (ay / (ax + ay));
 }
 
 // Sector edges of a band of n regions as diamond angles, and a lookup on a fine grid of the
@@ -85,7 +89,7 @@ struct Band {
   // Sector of diamond angle p, or -1 when p lies within `margin` of an edge.
   int sector(double p, double margin) const {
     int k = first[std::min(kCells - 1, static_cast<int>(p * (kCells / 4.0)))];
-    if (k + 1 < n && p >= edge[k + 1]) ++k;
+    k += p >= edge[k + 1];  // edge[n] = 4 is never passed
     if (p - edge[k] < margin || edge[k + 1] - p < margin) return -1;
     return k;
   }
@@ -116,11 +120,11 @@ int coverageRegion(const Eigen::Vector3d& d) {
     return regionByAngles(d);
   if (cap > 0) return z > 0 ? 0 : 99;
   // Longitude atan2(y, x) + pi is the angle of (-x, -y).
-  const Band& band = mid > 0 ? t.temperate : t.tropical;
-  const int k = band.sector(diamondAngle(-x, -y), kMargin);
+  static constexpr int kFirst[4] = {50, 16, 84, 1};  // by (temperate, north)
+  const bool temperateBand = mid > 0;
+  const int k = (temperateBand ? t.temperate : t.tropical).sector(diamondAngle(-x, -y), kMargin);
   if (k < 0) return regionByAngles(d);
-  if (mid > 0) return (z > 0 ? 1 : 84) + k;
-  return (z > 0 ? 16 : 50) + k;
+  return kFirst[(temperateBand ? 2 : 0) + (z > 0 ? 1 : 0)] + k;
 }
 
 CoverageReport computeCoverage(const std::vector<Eigen::Vector3d>& calibrated,
