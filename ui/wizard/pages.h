@@ -166,6 +166,7 @@ class TrainPage : public QWizardPage {
   std::shared_ptr<evaluation::HeadingComparison> pendingComparison_, pendingSelection_;
   std::shared_ptr<QString> error_;
   int trainSeries_ = 0, validationSeries_ = 0;
+  std::size_t trainSamples_ = 0, earlyStopSamples_ = 0;  ///< of the fit split (from train blocks)
 };
 
 class ValidatePage : public QWizardPage {

@@ -31,7 +31,7 @@ TrainPage::TrainPage(WizardState& state)
          "the deviation table and with no correction on held-out time blocks (validation blocks "
          "choose, test blocks judge)."));
   trainSeries_ = loss_->addSeries(tr("training"));
-  validationSeries_ = loss_->addSeries(tr("validation"));
+  validationSeries_ = loss_->addSeries(tr("early-stopping blocks"));
   loss_->setMinimumHeight(300);
   table_->setHorizontalHeaderLabels({tr("method"), tr("validation RMS (deg)"), tr("test RMS (deg)"),
                                      tr("test max |error| (deg)"),
@@ -86,6 +86,18 @@ void TrainPage::start() {
   split.validationBlocks = s_.settings.splitValidationBlocks;
   split.testBlocks = s_.settings.splitTestBlocks;
   s_.split = neural::splitByTimeBlocks(s_.headingData->t, s_.headingData->usable, split);
+  // The network stops early on blocks carved out of the training blocks (1 in 4), so the
+  // validation blocks that choose the method were seen by no fit and favour no method.
+  std::vector<bool> trainOnly(s_.headingData->t.size(), false);
+  for (std::size_t i : s_.split.train) trainOnly[i] = true;
+  neural::SplitOptions inner = split;
+  inner.trainBlocks = 3;
+  inner.validationBlocks = 1;
+  inner.testBlocks = 0;
+  inner.seed = split.seed + 1;
+  const neural::TimeSplit fitSplit = neural::splitByTimeBlocks(s_.headingData->t, trainOnly, inner);
+  earlyStopSamples_ = fitSplit.validation.size();
+  trainSamples_ = fitSplit.train.size();
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   pending_ = std::make_shared<evaluation::HeadingModels>();
   pendingComparison_ = std::make_shared<evaluation::HeadingComparison>();
@@ -110,11 +122,11 @@ void TrainPage::start() {
         Qt::QueuedConnection);
   };
   watcher_.setFuture(QtConcurrent::run(
-      [data = *s_.headingData, splitResult = s_.split, options, flag = cancelFlag_, out = pending_,
-       cmp = pendingComparison_, sel = pendingSelection_, err = error_] {
+      [data = *s_.headingData, splitResult = s_.split, fitSplit, options, flag = cancelFlag_,
+       out = pending_, cmp = pendingComparison_, sel = pendingSelection_, err = error_] {
         lowerCurrentThreadPriority();
         try {
-          *out = evaluation::trainHeadingModels(data, splitResult, options);
+          *out = evaluation::trainHeadingModels(data, fitSplit, options);
           if (out->report.cancelled || flag->load()) {
             *err = QStringLiteral("cancelled");
             return;
@@ -160,16 +172,18 @@ void TrainPage::finished() {
   s_.choice = evaluation::chooseHeadingMethod(*s_.selection, *s_.comparison, choice);
   const auto& r = s_.models->report;
   status_->setText(
-      tr("Trained %1 epochs (%2): relative training MSE %3, validation MSE %4. Held out: %5 test "
-         "samples of %6 (train %7, validation %8). %9.")
+      tr("Trained %1 epochs (%2): relative MSE %3 on training, %4 on the early-stopping blocks. "
+         "Samples: %6 in all, %7 train, %9 early stopping (both from the training blocks), %8 "
+         "validation (choose), %5 test (judge). %10.")
           .arg(r.epochs)
           .arg(QString::fromStdString(r.stopReason))
           .arg(r.trainMse, 0, 'g', 3)
           .arg(r.validationMse, 0, 'g', 3)
           .arg(s_.split.test.size())
           .arg(s_.headingData->t.size())
-          .arg(s_.split.train.size())
+          .arg(trainSamples_)
           .arg(s_.split.validation.size())
+          .arg(earlyStopSamples_)
           .arg(QString::fromStdString(s_.choice->why)));
   s_.lossImage = loss_->grab().toImage();
   emit completeChanged();
