@@ -1,11 +1,13 @@
 // Speed of the calibration fit: full `auto` fit (three models, cross-validation, covariance) at
 // 10k and 1M samples (goals: < 5 ms and < 1 s on one core, linear in N), and the algebraic
-// stage per sample (goal: at least MotionCal's 0.2 us per sample on its 650-sample buffer).
+// stage per sample (goal: at least MotionCal's 0.2 us per sample on its 650-sample buffer), and
+// the coverage region of a direction.
 #include <benchmark/benchmark.h>
 
 #include <map>
 
 #include "core/calibration/algebraic_fit.h"
+#include "core/calibration/coverage.h"
 #include "core/calibration/fit.h"
 #include "core/simulation/calibration_scenario.h"
 
@@ -85,5 +87,19 @@ void BM_AutoFitTilt30(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_AutoFitTilt30)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// MotionCal's coverage region of one direction (twice per fit: start regions, result coverage).
+void BM_CoverageRegion(benchmark::State& state) {
+  const auto& samples = tumble(static_cast<std::size_t>(state.range(0)));
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& m : samples) centre += m / static_cast<double>(samples.size());
+  for (auto _ : state) {
+    int sum = 0;
+    for (const auto& m : samples) sum += magcal::coverageRegion(m - centre);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_CoverageRegion)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
