@@ -339,6 +339,100 @@ TEST(FitReal, DISABLED_BroadTrial32Floor) {
   std::printf("median rate: segment %.0f deg/s, control %.0f deg/s\n", median(rs), median(rc));
 }
 
+// Joint kinematic estimate: u = G (m - b) turns with the gyroscope, u(t2) = Phi u(t1), i.e.
+// G m2 - Phi G m1 - (I - Phi) c = 0 with c = G b, linear in (G, c) with trace G = 3. G is a
+// general 3x3 matrix, so it includes the rotation from the magnetometer's to the gyroscope's
+// frame that an ellipsoid cannot see. Lag grid in tenths of a sample, span 4 samples.
+Calibration jointKinematic(const Selection& s, double dt) {
+  const auto gyroAt = [&](double x) {
+    const auto k = std::min<std::size_t>(static_cast<std::size_t>(std::max(0.0, std::floor(x))),
+                                         s.gyro.size() - 2);
+    const double f = x - static_cast<double>(k);
+    return Eigen::Vector3d((1 - f) * s.gyro[k] + f * s.gyro[k + 1]);
+  };
+  const int span = 4;
+  Calibration best;
+  double bestCost = HUGE_VAL;
+  for (double lag = -1.0; lag <= 1.0; lag += 0.1) {
+    Eigen::Matrix<double, 11, 11> h = Eigen::Matrix<double, 11, 11>::Zero();
+    Eigen::Matrix<double, 11, 1> g = Eigen::Matrix<double, 11, 1>::Zero();
+    double c0 = 0;
+    for (std::size_t i = 0; i + span < s.mag.size(); ++i) {
+      Eigen::Matrix3d phi = Eigen::Matrix3d::Identity();
+      for (int k = 0; k < 2 * span; ++k) {
+        const Eigen::Vector3d w = gyroAt(static_cast<double>(i) + lag + (k + 0.5) / 2);
+        if (w.norm() > 0) phi = Eigen::AngleAxisd(-w.norm() * dt / 2, w.normalized()) * phi;
+      }
+      const Eigen::Vector3d &m1 = s.mag[i], &m2 = s.mag[i + span];
+      const auto col = [&](int r, int c) {
+        Eigen::Vector3d v = -phi.col(r) * m1(c);
+        v(r) += m2(c);
+        return v;
+      };
+      Eigen::Matrix<double, 3, 11> a;
+      int q = 0;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          if (r == 2 && c == 2) continue;
+          a.col(q++) = col(r, c) - ((r == c) ? col(2, 2) : Eigen::Vector3d::Zero());
+        }
+      a.rightCols<3>() = -(Eigen::Matrix3d::Identity() - phi);
+      const Eigen::Vector3d a0 = 3 * col(2, 2);
+      h += a.transpose() * a;
+      g += a.transpose() * a0;
+      c0 += a0.squaredNorm();
+    }
+    const Eigen::Matrix<double, 11, 1> x = -h.ldlt().solve(g);
+    const double cost = c0 + 2 * g.dot(x) + x.dot(h * x);
+    if (cost >= bestCost) continue;
+    bestCost = cost;
+    int q = 0;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (r != 2 || c != 2) best.softIron(r, c) = x(q++);
+    best.softIron(2, 2) = 3 - best.softIron(0, 0) - best.softIron(1, 1);
+    best.hardIron = best.softIron.inverse() * x.tail<3>();
+  }
+  return best;
+}
+
+// Diagnostic, not part of ctest: what the gyroscope could add beyond the centre. The applied
+// calibration of this project is the symmetric W (no rotation); the joint kinematic G also
+// turns the magnetometer into the gyroscope's (here: the optical reference's) frame.
+TEST(FitReal, DISABLED_GyroscopeJointKinematicShape) {
+  for (const std::string name : {"32_disturbed_attached_magnet_1cm_28p57Hz.csv",
+                                 "01_undisturbed_slow_rotation_A_28p57Hz.csv",
+                                 "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv"}) {
+    const std::string path = kData + "/broad/" + name;
+    const auto rec = testing::readBroad(path);
+    const bool trial32 = name[0] == '3';
+    const auto use = [&](std::size_t i) {
+      return trial32 ? rec.time[i] >= 40 && rec.time[i] <= 89 : true;
+    };
+    const auto judge = [&](std::size_t i) {
+      return trial32 ? use(i) : static_cast<bool>(rec.movement[i]);
+    };
+    const Selection s = select(rec, gyroscopeOf(path), use);
+    const Calibration joint = jointKinematic(s, rec.time[1] - rec.time[0]);
+    Calibration centreOnly;
+    centreOnly.hardIron = joint.hardIron;
+    const double fitted = headingErrorAgainstReferenceDeg(
+        rec, fitCalibration(s.mag, s.withGyro()).calibration, judge);
+    const Eigen::AngleAxisd turn(Eigen::Quaterniond(
+        Eigen::JacobiSVD<Eigen::Matrix3d>(joint.softIron, Eigen::ComputeFullU | Eigen::ComputeFullV)
+            .matrixU() *
+        Eigen::JacobiSVD<Eigen::Matrix3d>(joint.softIron, Eigen::ComputeFullU | Eigen::ComputeFullV)
+            .matrixV()
+            .transpose()));
+    std::printf(
+        "BROAD %.2s: auto with gyroscope %.3f deg; joint kinematic b (%.2f, %.2f, %.2f) with W = I "
+        "%.3f, with its G %.3f (G's rotation %.2f deg)\n",
+        name.c_str(), fitted, joint.hardIron.x(), joint.hardIron.y(), joint.hardIron.z(),
+        headingErrorAgainstReferenceDeg(rec, centreOnly, judge),
+        headingErrorAgainstReferenceDeg(rec, joint, judge), turn.angle() * 180 / M_PI);
+  }
+}
+
 TEST(FitReal, CkExplorerEllipsoidAxisRatio) {
   const auto t = testing::readCsv(kData + "/ck-explorer/acc_mag_log.csv");
   FitOptions o;
