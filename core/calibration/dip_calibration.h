@@ -23,7 +23,6 @@ struct DipCandidates {
   std::vector<ModelCandidate> magnetometerOnly;  ///< their cross-validation, quoted in the notes
   const std::vector<std::uint8_t>* folds = nullptr;  ///< by direction region; needed for > 1
   int foldCount = 0;
-  double gapsPercent = 0.0;  ///< MotionCal's gaps: above 40 % a richer model needs 10 %
 };
 
 /// `fullOptions` / `fullFit`: the richest magnetometer-only trial (its priors without the

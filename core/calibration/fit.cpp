@@ -292,7 +292,6 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
     dc.magnetometerOnly = candidates;
     dc.folds = folds.empty() ? nullptr : &folds;
     dc.foldCount = kFolds;
-    dc.gapsPercent = gapsPercent;
     if (auto dip = fitNarrowWithDip(samples, options, trials.back().options, trials.back().refined,
                                     dc, obs, dipNote)) {
       if (!gyro.note.empty()) dip->verdict.warnings.push_back(gyro.note);
