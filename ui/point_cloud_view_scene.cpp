@@ -15,6 +15,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -132,6 +133,8 @@ struct PointCloudScene::Internals {
   vtkNew<vtkPolyDataMapper> currentMapper;
   vtkNew<vtkActor> current;
   vtkNew<vtkCubeAxesActor> axes;
+  vtkNew<vtkTextActor>
+      unitNote;  // the cube axes' 3-D titles get lost in small views; this does not
   std::vector<Eigen::Vector3d> rawValues;  // kept to recompute the calibrated cloud
   std::optional<Calibration> calibration;
   bool cameraPlaced = false;
@@ -194,6 +197,12 @@ PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
   d_->axes->GetYAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
   d_->axes->GetZAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
   d_->renderer->AddActor(d_->axes);
+  d_->unitNote->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  d_->unitNote->SetPosition(0.98, 0.02);
+  d_->unitNote->GetTextProperty()->SetJustificationToRight();
+  d_->unitNote->GetTextProperty()->SetFontSize(14);
+  d_->unitNote->GetTextProperty()->SetColor(0.15, 0.15, 0.15);
+  d_->renderer->AddActor2D(d_->unitNote);
   setUnit("uT");
 }
 
@@ -283,6 +292,7 @@ void PointCloudScene::setUnit(const std::string& unit) {
   d_->axes->SetXTitle(("X (" + unit + ")").c_str());
   d_->axes->SetYTitle(("Y (" + unit + ")").c_str());
   d_->axes->SetZTitle(("Z (" + unit + ")").c_str());
+  d_->unitNote->SetInput(("x, y, z in " + unit).c_str());
 }
 
 void PointCloudScene::setWireframe(bool wireframe) {
