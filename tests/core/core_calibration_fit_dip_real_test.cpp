@@ -1,6 +1,7 @@
 // The joint dip fit on the x-io Fusion log (a unit moved by hand, never turned over: 13514
 // samples at 100 Hz, 80 % coverage gaps, accelerometer recorded): which model the dip-constrained
-// cross-validation chooses, and how honest the uncertainty is for consecutive, correlated samples.
+// cross-validation chooses, and how honest the uncertainty is for consecutive, correlated samples;
+// with a simulated counterpart of the selection rule.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "core/calibration/fit.h"
 #include "core/io/magnetometer_reader.h"
 #include "core/io/table.h"
+#include "core/simulation/calibration_scenario.h"
 
 namespace magcal {
 namespace {
@@ -83,6 +85,33 @@ TEST(FitDipReal, XioFusionUncertaintyCountsCorrelatedSamplesOnce) {
   EXPECT_GT(r.uncertainty.hardIron.minCoeff(), 0.5);
   EXPECT_GT(r.predictedHeadingErrorDeg, 2.0);
   EXPECT_TRUE(warns(r, "consecutive samples are correlated")) << r.report();
+}
+
+// The simulated counterpart of the rule (tilt30 with soft iron, seed 1): diag+dip and full+dip
+// are equal on held-out regions, yet diag+dip is biased in heading by the cross terms it cannot
+// express. So the richest model stays unless a simpler one is more than 1 % better.
+TEST(FitDipReal, Tilt30DipCrossValidationKeepsFullWhenSimplerIsNotBetter) {
+  sim::ScenarioOptions so;
+  so.scenario = sim::Scenario::Tilt30;
+  so.samples = 650;
+  so.seed = 1;
+  const auto data = sim::simulate(so);
+  FitOptions fo;
+  fo.accelerometer = data.accelerometer;
+  const FitResult r = fitCalibration(data.mag, fo);
+  ASSERT_TRUE(r.accelerometerAlignment.used) << r.report();
+  EXPECT_EQ(r.model, FitModel::Full) << r.report();
+  ASSERT_EQ(r.candidates.size(), 3u);
+  EXPECT_NEAR(r.candidates[1].heldOutRms, r.candidates[2].heldOutRms,
+              0.01 * r.candidates[2].heldOutRms);
+  EXPECT_GT(r.candidates[0].heldOutRms, 1.1 * r.candidates[2].heldOutRms);  // sphere: clearly worse
+  fo.model = FitModel::Diagonal;
+  const FitResult diag = fitCalibration(data.mag, fo);
+  const double full = sim::headingErrorRmsDeg(r.calibration, data.model, 50, 60);
+  const double d = sim::headingErrorRmsDeg(diag.calibration, data.model, 50, 60);
+  std::printf("tilt30 seed 1 heading: full+dip %.3f, diag+dip %.3f deg\n", full, d);
+  EXPECT_LT(full, 0.3);
+  EXPECT_GT(d, 1.5 * full);
 }
 
 // The estimator behind it: an AR(1) series x_k = phi x_(k-1) + e_k has integrated
