@@ -1,15 +1,14 @@
 // Speed of the 3-D view (issue 5: >= 30 fps with 100k points, new samples visible within 50 ms):
 // the exact VTK scene of PointCloudView rendered in an offscreen 900x700 window. Run it under
 // Xvfb (`xvfb-run -a -s "-screen 0 1600x1000x24" bench_view`); the figures are Mesa llvmpipe
-// (software OpenGL on the CPU), not a GPU.
+// (software OpenGL on the CPU), not a GPU. CPU time is the whole process (llvmpipe draws on its
+// own threads), so it is the frame's cost even when the shared machine delays the wall clock.
 #include <benchmark/benchmark.h>
-#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkProp.h>
 #include <vtkPropCollection.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -155,40 +154,4 @@ BENCHMARK(BM_RenderOrbitWithout)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
-}  // namespace
-namespace {
-void BM_Experiment(benchmark::State& state) {
-  const int mode = static_cast<int>(state.range(0));
-  Fixture f(mode == 1 ? 25000 : 100000);
-  vtkPropCollection* props = f.scene.renderer()->GetViewProps();
-  auto* cloud = vtkActor::SafeDownCast(props->GetItemAsObject(0));
-  if (mode == 0) cloud->GetProperty()->SetPointSize(1);
-  if (mode == 2 || mode == 3) {
-    for (int i = 1; i < props->GetNumberOfItems(); ++i)
-      vtkProp::SafeDownCast(props->GetItemAsObject(i))->VisibilityOff();
-  }
-  if (mode == 3) cloud->VisibilityOff();
-  if (mode == 4) f.scene.renderer()->GradientBackgroundOff();
-  if (mode == 5) {
-    for (int i = 2; i < 4; ++i)
-      vtkActor::SafeDownCast(props->GetItemAsObject(i))->GetProperty()->SetOpacity(1.0);
-  }
-  if (mode == 6) {
-    vtkActor::SafeDownCast(props->GetItemAsObject(2))
-        ->GetProperty()
-        ->SetRepresentationToWireframe();
-    vtkActor::SafeDownCast(props->GetItemAsObject(2))->GetProperty()->SetOpacity(1.0);
-    vtkActor::SafeDownCast(props->GetItemAsObject(3))->GetProperty()->SetOpacity(1.0);
-  }
-  for (auto _ : state) {
-    f.scene.renderer()->GetActiveCamera()->Azimuth(2.0);
-    f.frame();
-  }
-  reportFps(state);
-}
-BENCHMARK(BM_Experiment)
-    ->DenseRange(0, 6)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
 }  // namespace
