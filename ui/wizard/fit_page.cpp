@@ -21,8 +21,7 @@ namespace magcal::ui {
 FitPage::FitPage(WizardState& state)
     : s_(state),
       view_(new PointCloudView(this)),
-      residuals_(
-          new TimeChart(tr("Residuals |W(m - b)| - R"), tr("sample"), tr("residual (uT)"), this)),
+      residuals_(new TimeChart(tr("Residuals |W(m - b)| - R (uT)"), tr("sample"), tr("uT"), this)),
       report_(new QTextEdit(this)),
       models_(new QTableWidget(0, 4, this)),
       verdict_(new QLabel(this)),
@@ -143,11 +142,14 @@ void FitPage::finished() {
   for (std::size_t i = 0; i < s_.raw.size(); ++i)
     res.push_back(QPointF(i, r.calibration.apply(s_.raw[i]).norm() - r.calibration.fieldStrength));
   residuals_->setPoints(0, res);
-  // Whole-number ticks: the range is a multiple of 60 samples cut into 6 intervals.
-  residuals_->setFixedX(0, 60.0 * std::ceil(double(std::max<std::size_t>(s_.raw.size(), 1)) / 60));
+  // Whole-number ticks: at most 8 intervals of a round step.
+  const double n = double(std::max<std::size_t>(s_.raw.size(), 1));
+  const double step = 50.0 * std::ceil(n / 400.0);
+  const int intervals = int(std::ceil(n / step));
+  residuals_->setFixedX(0, step * intervals);
   if (auto* x =
           qobject_cast<QtCharts::QValueAxis*>(residuals_->chart()->axes(Qt::Horizontal).value(0)))
-    x->setTickCount(7);
+    x->setTickCount(intervals + 1);
   models_->setRowCount(static_cast<int>(r.candidates.size()));
   models_->setFixedHeight(models_->horizontalHeader()->sizeHint().height() +
                           24 * models_->rowCount() + 2 * models_->frameWidth() + 2);

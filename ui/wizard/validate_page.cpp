@@ -98,6 +98,9 @@ ValidatePage::ValidatePage(WizardState& state)
                                        tr("chosen")});
   summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   summary_->verticalHeader()->hide();
+  // A scroll bar would eat the fixed height at small window sizes; columns shrink instead.
+  summary_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  summary_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   summary_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   summary_->verticalHeader()->setDefaultSectionSize(24);
@@ -118,6 +121,7 @@ ValidatePage::ValidatePage(WizardState& state)
   bins_->verticalHeader()->setMinimumSectionSize(18);
   bins_->verticalHeader()->setDefaultSectionSize(21);
   bins_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  bins_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   bins_->horizontalHeader()->setFixedHeight(header);
   bins_->setFixedHeight(header + 12 * 21 + 2 * bins_->frameWidth() + 2);
 
