@@ -1,5 +1,7 @@
 #include "ui/device_link.h"
 
+#include <QCoreApplication>
+#include <QFileInfo>
 #include <stdexcept>
 
 #include "device/codecs/decoder.h"
@@ -60,6 +62,10 @@ LinkStatus DeviceLink::status() {
       s.state = LinkState::Disconnected;
       break;
   }
+  // A replayed link says so in the panel: its port is a file, not a device.
+  if (s.detail.isEmpty() && choice_.port.startsWith(QLatin1String("replay:")))
+    s.detail = QCoreApplication::translate("magcal::ui::DevicePanel", "replay of %1")
+                   .arg(QFileInfo(choice_.port.mid(7)).fileName());
   return s;
 }
 

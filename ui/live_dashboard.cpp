@@ -287,6 +287,8 @@ void LiveDashboard::startReplay(const QString& path, double speed) {
   if (session_->recording()) stopRecording();
   clear();
   recordedSummary_.clear();
+  const int i = speed_->findData(speed);
+  if (i >= 0) speed_->setCurrentIndex(i);  // the combo shows the speed actually used
   session_->startReplay(path, speed);
   refreshRecordStatus();
 }

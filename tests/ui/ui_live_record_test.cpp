@@ -99,6 +99,10 @@ class LiveRecordTest : public QObject {
     QTest::qWait(500);
     QVERIFY2(dash->recordStatusText().contains(QStringLiteral("Replaying")),
              qPrintable(dash->recordStatusText()));
+    // The device panels say the data comes from the file.
+    QVERIFY2(session->status(DeviceRole::Ahrs)
+                 .detail.contains(QStringLiteral("replay of live_record_test.magrec")),
+             qPrintable(session->status(DeviceRole::Ahrs).detail));
     magcal::test::saveScreenshot(&window, QStringLiteral("live_replaying"));
     QTRY_VERIFY_WITH_TIMEOUT(session->replayFinished(), 10000);
     QTest::qWait(300);  // the last batch reaches the dashboard on the next poll
