@@ -62,10 +62,18 @@ LinkStatus DeviceLink::status() {
       s.state = LinkState::Disconnected;
       break;
   }
-  // A replayed link says so in the panel: its port is a file, not a device.
-  if (s.detail.isEmpty() && choice_.port.startsWith(QLatin1String("replay:")))
-    s.detail = QCoreApplication::translate("magcal::ui::DevicePanel", "replay of %1")
-                   .arg(QFileInfo(choice_.port.mid(7)).fileName());
+  // A replayed link says so in the panel: its port is a file, not a device, and its end is the
+  // end of the file, not a lost device.
+  if (choice_.port.startsWith(QLatin1String("replay:"))) {
+    const QString file = QFileInfo(choice_.port.mid(7)).fileName();
+    if (s.state == LinkState::Lost) {
+      s.state = LinkState::Disconnected;
+      s.detail =
+          QCoreApplication::translate("magcal::ui::DevicePanel", "replay of %1 finished").arg(file);
+    } else {
+      s.detail = QCoreApplication::translate("magcal::ui::DevicePanel", "replay of %1").arg(file);
+    }
+  }
   return s;
 }
 

@@ -197,7 +197,9 @@ void DeviceSession::startReplay(const QString& path, double speed) {
 bool DeviceSession::replayFinished() const {
   if (!replaying()) return false;
   for (std::size_t i = 0; i < links_.size(); ++i)
-    if (links_[i] && status_[i].state != LinkState::Lost) return false;
+    if (links_[i] && status_[i].state != LinkState::Lost &&
+        status_[i].state != LinkState::Disconnected)
+      return false;
   return true;
 }
 
