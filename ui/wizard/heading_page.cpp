@@ -31,9 +31,8 @@ HeadingDataPage::HeadingDataPage(WizardState& state)
       timer_(new QTimer(this)) {
   setTitle(tr("4. Heading data"));
   setSubTitle(
-      tr("Record the AHRS and the reference together while the unit turns through every "
-         "heading: step a turntable through 30 deg steps, or walk with 90 deg turns (then turn "
-         "through the headings between them too)."));
+      tr("Record the AHRS and the reference while the unit turns through every heading: "
+         "turntable steps of 30 deg, or a walk with turns."));
   motion_->addItem(tr("Turntable steps"), static_cast<int>(sim::Scenario::Turntable));
   motion_->addItem(tr("Walk with turns"), static_cast<int>(sim::Scenario::Walk));
   QStringList labels;

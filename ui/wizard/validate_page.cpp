@@ -91,7 +91,7 @@ ValidatePage::ValidatePage(WizardState& state)
   verdict_->setWordWrap(true);
   verdict_->setTextFormat(Qt::RichText);
   verdict_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  verdict_->setMinimumHeight(4 * verdict_->fontMetrics().lineSpacing() + 4);
+  verdict_->setMinimumHeight(6 * verdict_->fontMetrics().lineSpacing() + 4);
 
   summary_->setHorizontalHeaderLabels({tr("method"), tr("validation RMS\n(chooses)"),
                                        tr("test RMS\n(judges)"), tr("test max\n|error|"),
