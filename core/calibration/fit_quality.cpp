@@ -17,6 +17,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 constexpr int kHeadings = 16;
+constexpr double kHeadingFailDeg = 2.0;  ///< predicted 1-sigma heading error that fails
 
 // Everything reported, as a function of theta, so one numerical Jacobian propagates the
 // covariance to all of it: b(3), R, W(9, row-major), kx ky kz alpha beta gamma, heading errors.
@@ -304,7 +305,13 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
     v.warnings.push_back(
         "narrow tilt: sample directions cover only a cap of the sphere; "
         "the full ellipsoid is ill-conditioned and held by priors");
-  if (r.predictedHeadingErrorDeg > 1.0)
+  // A calibration exists to give heading: if its own covariance says heading is unknown to
+  // several degrees, passing it would only move the failure to the field.
+  if (r.predictedHeadingErrorDeg > kHeadingFailDeg)
+    v.reasons.push_back("heading not determined by these samples: predicted heading error " +
+                        fmt(r.predictedHeadingErrorDeg, 2) + " deg (1 sigma, limit " +
+                        fmt(kHeadingFailDeg, 1) + " deg); turn the unit through more orientations");
+  else if (r.predictedHeadingErrorDeg > 1.0)
     v.warnings.push_back("predicted heading error " + fmt(r.predictedHeadingErrorDeg, 2) +
                          " deg (1 sigma) from the fit covariance");
   if (r.outliersDownweighted > 0)
