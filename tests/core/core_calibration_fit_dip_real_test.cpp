@@ -57,6 +57,13 @@ TEST(FitDipReal, XioFusionDipCrossValidationChoosesTheSphere) {
   }
   EXPECT_NE(full.note.find("worse than sphere"), std::string::npos) << full.note;
   EXPECT_TRUE(warns(r, "coverage")) << r.report();
+  // A unit never turned over: even the honest sphere+dip leaves heading unknown to degrees, so
+  // the verdict must refuse it and say why.
+  EXPECT_FALSE(r.verdict.pass) << r.report();
+  bool headingReason = false;
+  for (const auto& why : r.verdict.reasons)
+    headingReason |= why.find("heading not determined") != std::string::npos;
+  EXPECT_TRUE(headingReason) << r.report();
 }
 
 // Consecutive 100 Hz samples of a hand-held unit are not independent: the dip fit's residuals
