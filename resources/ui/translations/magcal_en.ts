@@ -240,6 +240,14 @@
         <source>%1 checksum, %2 lost frames</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>replay of %1 finished</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>replay of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::DeviceSession</name>
@@ -311,15 +319,7 @@
 <context>
     <name>magcal::ui::FitPage</name>
     <message>
-        <source>Residuals |W(m - b)| - R</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>sample</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>residual (uT)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -392,6 +392,14 @@
     </message>
     <message>
         <source>&lt;br&gt;&lt;span style=&apos;color:#b07000&apos;&gt;warning: collection was finished before the coverage target&lt;/span&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residuals |W(m - b)| - R (uT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uT</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -478,7 +486,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Record the AHRS and the reference together while the unit turns through every heading: step a turntable through 30 deg steps, or walk with 90 deg turns (then turn through the headings between them too).</source>
+        <source>Record the AHRS and the reference while the unit turns through every heading: turntable steps of 30 deg, or a walk with turns.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -940,10 +948,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>validation</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>method</source>
         <translation type="unfinished"></translation>
     </message>
@@ -988,7 +992,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Trained %1 epochs (%2): relative training MSE %3, validation MSE %4. Held out: %5 test samples of %6 (train %7, validation %8). %9.</source>
+        <source>early-stopping blocks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trained %1 epochs (%2): relative MSE %3 on training, %4 on the early-stopping blocks. Samples: %6 in all, %7 train, %9 early stopping (both from the training blocks), %8 validation (choose), %5 test (judge). %10.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

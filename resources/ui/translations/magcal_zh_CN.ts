@@ -240,6 +240,14 @@
         <source>%1 checksum, %2 lost frames</source>
         <translation>校验和错误 %1，丢帧 %2</translation>
     </message>
+    <message>
+        <source>replay of %1 finished</source>
+        <translation>%1 回放完毕</translation>
+    </message>
+    <message>
+        <source>replay of %1</source>
+        <translation>正在回放 %1</translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::DeviceSession</name>
@@ -312,16 +320,8 @@
 <context>
     <name>magcal::ui::FitPage</name>
     <message>
-        <source>Residuals |W(m - b)| - R</source>
-        <translation>残差 |W(m - b)| - R</translation>
-    </message>
-    <message>
         <source>sample</source>
         <translation>样本</translation>
-    </message>
-    <message>
-        <source>residual (uT)</source>
-        <translation>残差 (uT)</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -394,6 +394,14 @@
     <message>
         <source>&lt;br&gt;&lt;span style=&apos;color:#b07000&apos;&gt;warning: collection was finished before the coverage target&lt;/span&gt;</source>
         <translation>&lt;br&gt;&lt;span style=&apos;color:#b07000&apos;&gt;警告：采集在达到覆盖目标之前被结束&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Residuals |W(m - b)| - R (uT)</source>
+        <translation>残差 |W(m - b)| - R (uT)</translation>
+    </message>
+    <message>
+        <source>uT</source>
+        <translation>uT</translation>
     </message>
 </context>
 <context>
@@ -479,8 +487,8 @@
         <translation>正在对齐数据流并运行姿态滤波器...</translation>
     </message>
     <message>
-        <source>Record the AHRS and the reference together while the unit turns through every heading: step a turntable through 30 deg steps, or walk with 90 deg turns (then turn through the headings between them too).</source>
-        <translation>在设备转过所有航向的同时同步记录 AHRS 和参考设备：以 30 度步进转动转台，或步行并做 90 度转弯（之后也要转过其间的航向）。</translation>
+        <source>Record the AHRS and the reference while the unit turns through every heading: turntable steps of 30 deg, or a walk with turns.</source>
+        <translation>在设备转过所有航向的同时记录 AHRS 和参考设备：转台以 30 度步进，或带转弯的步行。</translation>
     </message>
 </context>
 <context>
@@ -943,10 +951,6 @@
         <translation>训练集</translation>
     </message>
     <message>
-        <source>validation</source>
-        <translation>验证集</translation>
-    </message>
-    <message>
         <source>method</source>
         <translation>方法</translation>
     </message>
@@ -991,8 +995,12 @@
         <translation>测试逐样本均方根 (度)</translation>
     </message>
     <message>
-        <source>Trained %1 epochs (%2): relative training MSE %3, validation MSE %4. Held out: %5 test samples of %6 (train %7, validation %8). %9.</source>
-        <translation>已训练 %1 轮（%2）：相对训练均方误差 %3，验证均方误差 %4。留出：%6 个样本中的 %5 个测试样本（训练 %7，验证 %8）。%9。</translation>
+        <source>early-stopping blocks</source>
+        <translation>早停块</translation>
+    </message>
+    <message>
+        <source>Trained %1 epochs (%2): relative MSE %3 on training, %4 on the early-stopping blocks. Samples: %6 in all, %7 train, %9 early stopping (both from the training blocks), %8 validation (choose), %5 test (judge). %10.</source>
+        <translation>已训练 %1 轮（%2）：训练集相对均方误差 %3，早停块上为 %4。样本：共 %6 个，训练 %7 个，早停 %9 个（二者均取自训练块），验证 %8 个（用于选择），测试 %5 个（用于评判）。%10。</translation>
     </message>
 </context>
 <context>
