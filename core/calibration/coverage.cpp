@@ -158,7 +158,10 @@ CoverageReport computeCoverage(const std::vector<Eigen::Vector3d>& calibrated,
   }
   const double mean = magnitudeSum / n;
   double variance = 0;
-  for (const auto& m : calibrated) variance += (m.norm() - mean) * (m.norm() - mean);
+  for (const auto& m : calibrated) {
+    const double deviation = m.norm() - mean;
+    variance += deviation * deviation;
+  }
   report.variancePercent = std::sqrt(variance / n) / mean * 100.0;
   // Wobble: mean offset of each filled region's centroid from its ideal centre on the sphere of
   // the mean radius; a lopsided cloud (bad hard iron, one-sided coverage) shows up here.
