@@ -9,10 +9,12 @@
 
 #include "core/evaluation/method_choice.h"
 #include "core/heading/angles.h"
+#include "core/io/calibration_file.h"
 #include "device/codecs/mahrs.h"
 #include "device/simulator/flash_store.h"
 #include "ui/device_session.h"
 #include "ui/point_cloud_view.h"
+#include "ui/session_file.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/pages.h"
 #include "ui_test_support.h"
@@ -195,6 +197,13 @@ class WizardTest : public QObject {
     const QStringList files = finish->saveAll(magcal::test::outputDir());
     QCOMPARE(files.size(), 5);
     for (const QString& f : files) QVERIFY2(QFileInfo(f).size() > 500, qPrintable(f));
+    // What Finish saved opens again: the calibration file and the session (File > Open session).
+    const auto calFile = magcal::io::readCalibrationFile(files[0].toStdString());
+    QVERIFY((calFile.fit.calibration.hardIron - st.fit->calibration.hardIron).norm() < 1e-9);
+    const auto saved = magcal::ui::readSessionFile(files[1].toStdString());
+    QCOMPARE(saved.raw.size(), st.raw.size());
+    QVERIFY(saved.calibration.has_value());
+    QCOMPARE(saved.chosenMethod, st.chosenMethod.toStdString());
     shot("wizard_8_finish");
 
     // The flash file (what survives a power cycle) holds exactly the fitted calibration.

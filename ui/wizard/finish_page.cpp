@@ -8,11 +8,9 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QVBoxLayout>
-#include <nlohmann/json.hpp>
-
-#include "core/io/atomic_write.h"
 #include "core/io/calibration_file.h"
 #include "ui/report.h"
+#include "ui/session_file.h"
 #include "ui/wizard/pages.h"
 
 namespace magcal::ui {
@@ -78,34 +76,18 @@ QStringList FinishPage::saveAll(const QString& folder) {
   QStringList written;
   ReportMeta meta{operator_->text(), location_->text(),
                   QString::fromStdString(io::utcNowIso8601())};
-  if (s_.fit) {
-    io::CalibrationFile file;
-    file.fit = *s_.fit;
-    file.outputUnit = "uT";
-    file.expectedFieldStrength = s_.expected.totalUt;
-    file.expectedInclinationDeg = s_.expected.dipDeg;
-    file.expectedDeclinationDeg = s_.expected.declinationDeg;
-    file.provenance.inputFile = "magcal-workstation wizard";
-    file.provenance.sampleCount = s_.raw.size();
-    file.provenance.createdUtc = meta.dateUtc.toStdString();
-    file.provenance.software = "magcal-workstation 0.1.0";
-    if (s_.models) file.headingModel = evaluation::toJson(*s_.models);
-    io::writeCalibrationFile((base + QStringLiteral("-calibration.json")).toStdString(), file);
+  // One session format for the whole application: what File > Open session reads back. The
+  // calibration file is the session's own calibration block, so both carry the same provenance.
+  SessionFile session = sessionFromWizard(s_);
+  session.operatorName = operator_->text().toStdString();
+  session.location = location_->text().toStdString();
+  session.dateUtc = meta.dateUtc.toStdString();
+  if (session.calibration) {
+    io::writeCalibrationFile((base + QStringLiteral("-calibration.json")).toStdString(),
+                             *session.calibration);
     written << base + QStringLiteral("-calibration.json");
   }
-  // The session: what was collected and decided, enough to redo the fit or audit the run.
-  nlohmann::json session;
-  session["raw_ut"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < s_.raw.size(); ++i) {
-    nlohmann::json row = {s_.raw[i].x(), s_.raw[i].y(), s_.raw[i].z()};
-    if (i < s_.acc.size() && s_.acc[i].allFinite())
-      row.insert(row.end(), {s_.acc[i].x(), s_.acc[i].y(), s_.acc[i].z()});
-    session["raw_ut"].push_back(row);
-  }
-  session["heading_recording"] = {{"ahrs_samples", s_.recording.t.size()},
-                                  {"reference_samples", s_.recording.tRef.size()}};
-  session["report"] = reportJson(s_, meta);
-  io::writeFileAtomically((base + QStringLiteral("-session.json")).toStdString(), session.dump(1));
+  writeSessionFile((base + QStringLiteral("-session.json")).toStdString(), session);
   written << base + QStringLiteral("-session.json");
   writeReportHtml(base + QStringLiteral("-report.html"), s_, meta);
   writeReportPdf(base + QStringLiteral("-report.pdf"), s_, meta);
