@@ -8,6 +8,7 @@
 #include "core/common/input_error.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/io/atomic_write.h"
+#include "core/io/json_text.h"
 #include "core/io/sha256.h"
 #include "ui/device_link.h"
 #include "ui/device_session.h"
@@ -251,16 +252,7 @@ SessionFile readSessionFile(const std::string& path) {
   if (!in) throw InputError(path, 0, "cannot open the session file");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + byte, '\n'));
-    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
-  }
-  return sessionFromJson(j, path);
+  return sessionFromJson(io::parseJsonText(buffer.str(), path), path);
 }
 
 SessionFile sessionFromWizard(const WizardState& st) {

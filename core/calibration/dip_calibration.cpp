@@ -23,25 +23,7 @@ constexpr std::size_t kRefitSamples = 2000;
 // spread samples there and throw information away (tilt30 N=650: 0.206 vs 0.178 deg).
 std::vector<double> restWeights(const std::vector<Eigen::Vector3d>& samples,
                                 const Eigen::Vector3d& centre, double factor) {
-  const std::vector<int> region = regionsOf(samples, centre);
-  std::array<int, 100> counts{};
-  for (int r : region) ++counts[static_cast<std::size_t>(r)];
-  std::vector<int> occupied;
-  for (int c : counts)
-    if (c > 0) occupied.push_back(c);
-  std::nth_element(occupied.begin(), occupied.begin() + occupied.size() / 2, occupied.end());
-  const double cap = factor * occupied[occupied.size() / 2];
-  std::vector<double> w(samples.size(), 1.0);
-  bool any = false;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const int c = counts[static_cast<std::size_t>(region[i])];
-    if (c > cap) {
-      w[i] = cap / c;
-      any = true;
-    }
-  }
-  if (!any) w.clear();
-  return w;
+  return declusteringWeights(regionsOf(samples, centre), factor);
 }
 
 fit::Shape shapeOf(FitModel m) {

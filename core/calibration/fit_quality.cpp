@@ -113,14 +113,14 @@ std::vector<int> regionsOf(const std::vector<Eigen::Vector3d>& samples,
   return region;
 }
 
-std::vector<double> declusteringWeights(const std::vector<int>& region) {
+std::vector<double> declusteringWeights(const std::vector<int>& region, double medianFactor) {
   std::array<int, 100> counts{};
   for (int r : region) ++counts[static_cast<std::size_t>(r)];
   std::vector<int> occupied;
   for (int c : counts)
     if (c > 0) occupied.push_back(c);
   std::nth_element(occupied.begin(), occupied.begin() + occupied.size() / 2, occupied.end());
-  const double cap = 2.0 * occupied[occupied.size() / 2];
+  const double cap = medianFactor * occupied[occupied.size() / 2];
   bool any = false;
   std::vector<double> w(region.size(), 1.0);
   for (std::size_t i = 0; i < region.size(); ++i) {

@@ -26,9 +26,9 @@ Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
 double headingDifferenceDeg(const Calibration& other, const Calibration& reference, double dipDeg);
 
 /// Weights that keep clustered samples (a unit resting in one pose) from dominating the fit:
-/// samples in a coverage region holding more than twice the median count of the occupied
-/// regions share the weight of that many. Empty when every weight would be 1.
-std::vector<double> declusteringWeights(const std::vector<int>& regions);
+/// samples in a coverage region holding more than `medianFactor` times the median count of the
+/// occupied regions share the weight of that many. Empty when every weight would be 1.
+std::vector<double> declusteringWeights(const std::vector<int>& regions, double medianFactor = 2.0);
 
 /// Coverage region (0..99) of every sample about a centre.
 std::vector<int> regionsOf(const std::vector<Eigen::Vector3d>& samples,

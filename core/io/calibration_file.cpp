@@ -6,6 +6,7 @@
 
 #include "core/common/input_error.h"
 #include "core/io/atomic_write.h"
+#include "core/io/json_text.h"
 #include "core/io/table.h"
 
 namespace magcal::io {
@@ -357,17 +358,7 @@ void writeCalibrationFile(const std::string& path, const CalibrationFile& file) 
 }
 
 CalibrationFile readCalibrationFile(const std::string& path) {
-  const std::string text = readTextFile(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Byte offset to line, so the message points where an editor will.
-    const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + byte, '\n'));
-    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
-  }
-  return calibrationFromJson(j, path);
+  return calibrationFromJson(parseJsonText(readTextFile(path), path), path);
 }
 
 std::string utcNowIso8601() {

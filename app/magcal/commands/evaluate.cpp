@@ -10,6 +10,7 @@
 #include "app/magcal/commands/heading_cli.h"
 #include "core/common/input_error.h"
 #include "core/evaluation/heading_comparison.h"
+#include "core/io/json_text.h"
 #include "core/io/table.h"
 
 namespace magcal::cli {
@@ -21,12 +22,7 @@ evaluation::HeadingModels loadModels(const std::optional<std::string>& modelPath
   std::string source;
   if (modelPath) {
     source = *modelPath;
-    const std::string text = io::readTextFile(source);
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(source, 0, std::string("not valid JSON: ") + e.what());
-    }
+    j = io::parseJsonText(io::readTextFile(source), source);
     if (!j.contains("heading_model"))
       throw InputError(source, 0, "no 'heading_model' object (write one with magcal train)");
     j = j.at("heading_model");
