@@ -1,5 +1,6 @@
 // Qt side of PointCloudView: hosts the VTK scene (point_cloud_view_scene.h) in a
-// QVTKOpenGLNativeWidget and coalesces updates into at most one render per timer tick.
+// QVTKOpenGLNativeWidget and coalesces updates into at most one render per 33 ms frame,
+// rendering at once after an idle frame.
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
@@ -37,7 +38,19 @@ struct PointCloudView::Internals {
   std::vector<Eigen::Vector3d> pending;  // raw samples not yet handed to the scene
   QString unit = QStringLiteral("uT");
   bool dirty = false;
-  QTimer timer;
+  QTimer timer;                        // single shot: the next render, at most one per kFrameMs
+  QElapsedTimer lastRender;            // invalid until the first frame
+  static constexpr int kFrameMs = 33;  // at most ~30 renders per second
+
+  // Marks the scene changed and arms the next render: at once when the view has been idle for a
+  // frame (a new sample then shows after one render, not after a whole timer period), otherwise
+  // when the frame period since the last render is over, so bursts still coalesce.
+  void scheduleRender() {
+    dirty = true;
+    if (timer.isActive()) return;
+    const qint64 since = lastRender.isValid() ? lastRender.elapsed() : kFrameMs;
+    timer.start(static_cast<int>(std::max<qint64>(0, kFrameMs - since)));
+  }
 };
 
 PointCloudView::PointCloudView(QWidget* parent)
@@ -57,16 +70,15 @@ PointCloudView::PointCloudView(QWidget* parent)
   d_->marker->SetEnabled(1);
   d_->marker->InteractiveOff();
 
-  d_->timer.setInterval(33);
+  d_->timer.setSingleShot(true);
   connect(&d_->timer, &QTimer::timeout, this, [this] { flush(); });
-  d_->timer.start();
 }
 
 PointCloudView::~PointCloudView() = default;
 
 void PointCloudView::appendRaw(const Eigen::Vector3d& raw) {
   d_->pending.push_back(raw);
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setRaw(const std::vector<Eigen::Vector3d>& raw) {
@@ -77,44 +89,44 @@ void PointCloudView::setRaw(const std::vector<Eigen::Vector3d>& raw) {
 void PointCloudView::clear() {
   d_->pending.clear();
   d_->scene.clear();
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setCalibration(const std::optional<Calibration>& calibration) {
   d_->scene.setCalibration(calibration);
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setCoverage(const std::array<int, 100>& regionCounts, double radius,
                                  const Eigen::Vector3d& centre) {
   d_->scene.setCoverage(regionCounts, radius, centre);
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setCurrent(const std::optional<Eigen::Vector3d>& raw) {
   d_->scene.setCurrent(raw);
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setUnit(const QString& unit) {
   d_->unit = unit;
   d_->scene.setUnit(unit.toStdString());
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setWireframe(bool wireframe) {
   d_->scene.setWireframe(wireframe);
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::setShowCalibrated(bool show) {
   d_->scene.setShowCalibrated(show);
-  d_->dirty = true;
+  d_->scheduleRender();
 }
 
 void PointCloudView::resetView() {
   d_->scene.resetCamera();
-  d_->dirty = true;
+  d_->scheduleRender();
   flush();
 }
 
@@ -129,14 +141,19 @@ void PointCloudView::flush() {
     d_->scene.appendRaw(d_->pending.data(), d_->pending.size());
     d_->pending.clear();
   }
-  if (!d_->dirty || !isVisible()) return;
+  if (!d_->dirty) return;
+  if (!isVisible()) {  // hidden (another page or tab): look again later, render once shown
+    if (!d_->timer.isActive()) d_->timer.start(100);
+    return;
+  }
   d_->dirty = false;
   d_->scene.prepareFrame();
   d_->window->Render();
+  d_->lastRender.restart();
 }
 
 QImage PointCloudView::renderImage() {
-  d_->dirty = true;
+  d_->scheduleRender();
   flush();
   return d_->widget->grabFramebuffer();
 }

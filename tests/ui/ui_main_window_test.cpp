@@ -241,11 +241,15 @@ class MainWindowTest : public QObject {
     // Software OpenGL under Xvfb on a shared machine: the bound is loose, the figure is reported.
     QVERIFY2(seconds < 3.0, qPrintable(QString::number(seconds)));
 
-    // A sample in a region nothing covers yet is drawn by the next timer tick, without a call.
+    // A sample in a region nothing covers yet is drawn without a call: the view has been idle, so
+    // it renders at once. Polled every millisecond (QTRY's 50 ms would hide the figure); the
+    // count changes in the same event as the render, so this is arrival to frame drawn.
+    QTest::qWait(100);
     QElapsedTimer clock;
     clock.start();
     view.appendRaw(truth.cal.hardIron + Eigen::Vector3d(0, 0, 80.0));
-    QTRY_COMPARE_WITH_TIMEOUT(view.drawnPointCount(), drawn + 1, 5000);
+    while (view.drawnPointCount() != drawn + 1 && clock.elapsed() < 5000) QTest::qWait(1);
+    QCOMPARE(view.drawnPointCount(), drawn + 1);
     qInfo("new sample drawn %lld ms after it arrived", static_cast<long long>(clock.elapsed()));
     // One already covered (same voxel as a drawn one) changes nothing on screen.
     view.appendRaw(*samples.front().mag);
