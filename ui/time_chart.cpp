@@ -8,9 +8,22 @@
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace magcal::ui {
+namespace {
+
+// The round step (1, 2 or 5 times a power of ten) nearest above `rough`.
+double niceTickStep(double rough) {
+  if (!(rough > 0.0)) return 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(rough)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * decade >= rough) return m * decade;
+  return 10.0 * decade;
+}
+
+}  // namespace
 
 using namespace QtCharts;
 
@@ -124,7 +137,13 @@ void TimeChart::flush() {
   if (!any || !(xmin <= xmax)) return;
   if (!fixedX_) {
     if (window_ > 0.0) xmin = std::max(xmin, xmax - window_);
-    axisX_->setRange(xmin, xmax > xmin ? xmax : xmin + 1.0);
+    const double hi = xmax > xmin ? xmax : xmin + 1.0;
+    axisX_->setRange(xmin, hi);
+    // A scrolling axis keeps its exact range; the ticks sit on round values (1, 2 or 5 x 10^k)
+    // instead of splitting the range into equal, odd-looking parts.
+    axisX_->setTickType(QValueAxis::TicksDynamic);
+    axisX_->setTickAnchor(0.0);
+    axisX_->setTickInterval(niceTickStep((hi - xmin) / 5.0));
   }
   if (!fixedY_) {
     const double pad = std::max(1e-6, (ymax - ymin) * 0.08);
