@@ -1,8 +1,7 @@
 #include "app/magcal/commands/cli_support.h"
 
-#include <ctime>
-
 #include "core/common/input_error.h"
+#include "core/io/calibration_file.h"
 
 namespace magcal::cli {
 
@@ -23,14 +22,7 @@ std::optional<std::array<double, 3>> parseLocation(const Arguments& args) {
   return std::array<double, 3>{v[0], v[1], alt};
 }
 
-std::string todayUtc() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buffer[16];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%d", &tm);
-  return buffer;
-}
+std::string todayUtc() { return io::utcNowIso8601().substr(0, 10); }  // YYYY-MM-DD
 
 std::optional<ExpectedField> expectedField(const Arguments& args) {
   const auto location = parseLocation(args);
