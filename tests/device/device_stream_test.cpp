@@ -57,6 +57,27 @@ std::size_t expectSamplesMatchTruth(const std::vector<Sample>& got, Truth& truth
   return mismatches;
 }
 
+// Streams the simulated mahrs AHRS through a memory link into a reader for `runMs`, recording
+// what was sent in `truth`; `drainMs` lets the reader empty the link after the simulator stops.
+struct RigRun {
+  std::vector<Sample> samples;
+  StreamStats stats;
+};
+RigRun runMahrsRig(double rate, const std::string& faults, Truth& truth, int runMs,
+                   int drainMs = 0) {
+  auto config = memoryRig(rate, faults);
+  config.ahrsTruth = [&](const Sample& s) { truth.add(s); };
+  sim::Simulator simulator(config);
+  StreamReader stream(simulator.takeAhrsHostEnd(), codec::makeDecoder("mahrs"));
+  stream.start();
+  simulator.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(runMs));
+  simulator.stop();
+  if (drainMs > 0) std::this_thread::sleep_for(std::chrono::milliseconds(drainMs));
+  stream.stop();
+  return {stream.samples().takeAll(), stream.stats()};
+}
+
 std::string tempPath(const char* stem) {
   char path[128];
   std::snprintf(path, sizeof path, "/tmp/magcal-%s-%d-XXXXXX", stem, static_cast<int>(::getpid()));
@@ -70,20 +91,9 @@ std::string tempPath(const char* stem) {
 
 TEST(DeviceStream, DecodedSamplesEqualWhatWasSent) {
   Truth truth;
-  auto config = memoryRig(200);
-  config.ahrsTruth = [&](const Sample& s) { truth.add(s); };
-  sim::Simulator simulator(config);
-  StreamReader stream(simulator.takeAhrsHostEnd(), codec::makeDecoder("mahrs"));
-  stream.start();
-  simulator.start();
-  std::this_thread::sleep_for(std::chrono::milliseconds(1300));
-  simulator.stop();
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  stream.stop();
-  auto got = stream.samples().takeAll();
+  const auto [got, st] = runMahrsRig(200, "", truth, 1300, 100);
   ASSERT_GE(got.size(), 150u);
   EXPECT_EQ(expectSamplesMatchTruth(got, truth), 0u);
-  auto st = stream.stats();
   EXPECT_EQ(st.samples, got.size());
   EXPECT_EQ(st.checksumErrors, 0u);
   EXPECT_EQ(st.counterGaps, 0u);
@@ -94,17 +104,7 @@ TEST(DeviceStream, DecodedSamplesEqualWhatWasSent) {
 
 TEST(DeviceStream, FaultsAreCountedAndNoDamagedSampleGetsThrough) {
   Truth truth;
-  auto config = memoryRig(500, "flip=2e-3,drop=1e-3,dup=1e-3,garbage=20");
-  config.ahrsTruth = [&](const Sample& s) { truth.add(s); };
-  sim::Simulator simulator(config);
-  StreamReader stream(simulator.takeAhrsHostEnd(), codec::makeDecoder("mahrs"));
-  stream.start();
-  simulator.start();
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  simulator.stop();
-  stream.stop();
-  auto got = stream.samples().takeAll();
-  auto st = stream.stats();
+  const auto [got, st] = runMahrsRig(500, "flip=2e-3,drop=1e-3,dup=1e-3,garbage=20", truth, 1500);
   EXPECT_GT(st.checksumErrors + st.resyncs, 0u);
   EXPECT_GT(st.counterGaps, 0u);
   EXPECT_GT(got.size(), 300u);  // most frames survive
@@ -234,18 +234,9 @@ TEST(DeviceStream, FullQueueDropsTheOldestAndCountsThem) {
 
 TEST(DeviceStream, StallsShowAsCounterGapsWithoutDamage) {
   Truth truth;
-  auto config = memoryRig(200, "stall=3,stall-seconds=0.1");
-  config.ahrsTruth = [&](const Sample& s) { truth.add(s); };
-  sim::Simulator simulator(config);
-  StreamReader stream(simulator.takeAhrsHostEnd(), codec::makeDecoder("mahrs"));
-  stream.start();
-  simulator.start();
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  simulator.stop();
-  stream.stop();
-  auto st = stream.stats();
+  const auto [got, st] = runMahrsRig(200, "stall=3,stall-seconds=0.1", truth, 1500);
   EXPECT_GT(st.counterGaps, 0u);
   EXPECT_GE(st.lostFrames, 10 * st.counterGaps);  // each stall swallows ~20 samples
   EXPECT_EQ(st.checksumErrors, 0u);
-  EXPECT_EQ(expectSamplesMatchTruth(stream.samples().takeAll(), truth), 0u);
+  EXPECT_EQ(expectSamplesMatchTruth(got, truth), 0u);
 }
