@@ -1,0 +1,35 @@
+#include "core/heading/attitude_steps.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/heading/angles.h"
+#include "core/heading/frames.h"
+
+namespace magcal::heading {
+
+double wrapPi(double rad) { return std::remainder(rad, 2.0 * kPi); }
+
+Eigen::Quaterniond rotationToVertical(const Eigen::Vector3d& up) {
+  // Axis (up.y, -up.x, 0), angle acos(up.z): w = cos(angle / 2) = sqrt((1 + up.z) / 2).
+  const double w = std::sqrt(std::max(0.0, (up.z() + 1.0) / 2.0));
+  if (w > 1e-6) return Eigen::Quaterniond(w, 0.5 * up.y() / w, -0.5 * up.x() / w, 0.0);
+  return Eigen::Quaterniond(0, 1, 0, 0);
+}
+
+Eigen::Quaterniond rotationStep(const Eigen::Vector3d& rate, double dt) {
+  const double angle = rate.norm() * dt;
+  if (!(angle > 0)) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rate.normalized()));
+}
+
+Eigen::Quaterniond headingRotation(double rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()));
+}
+
+Eigen::Quaterniond zUpToNed(const Eigen::Quaterniond& bodyToZUp) {
+  return Eigen::Quaterniond(worldToNed(WorldFrame::kEnu) * bodyToZUp.toRotationMatrix())
+      .normalized();
+}
+
+}  // namespace magcal::heading

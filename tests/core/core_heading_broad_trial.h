@@ -1,0 +1,88 @@
+#pragma once
+// BROAD trials as the heading tests read them (tests/data/broad), and BROAD's heading metric.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/heading/angles.h"
+#include "core/heading/frames.h"
+#include "core/heading/robust_attitude_filter.h"
+#include "core/io/table.h"
+
+namespace magcal::test {
+
+struct BroadTrial {
+  std::vector<heading::ImuSample> samples;  // FRD (BROAD's z-up sensor frame with y, z negated)
+  std::vector<Eigen::Quaterniond> ref;      // sensor (z up) to ENU, NaN where tracking was lost
+  std::vector<bool> evaluate;               // the movement phase
+};
+
+inline BroadTrial readBroadTrial(const std::string& name) {
+  const std::string path = std::string(MAGCAL_TEST_DATA_DIR) + "/broad/" + name;
+  const io::Table table = io::parseTable(io::readTextFile(path), path, true);
+  const int t = table.column("t_s"), mx = table.column("mag_x"), ax = table.column("acc_x"),
+            gx = table.column("gyr_x"), qw = table.column("opt_qw"), mv = table.column("movement");
+  auto num = [](const std::string& s) { return s == "nan" ? NAN : std::stod(s); };
+  const Eigen::Vector3d flip(1, -1, -1);
+  BroadTrial b;
+  for (const auto& row : table.rows) {
+    auto v3 = [&](int c) -> Eigen::Vector3d {
+      return Eigen::Vector3d(num(row.cells[c]), num(row.cells[c + 1]), num(row.cells[c + 2]))
+          .cwiseProduct(flip);
+    };
+    heading::ImuSample s;
+    s.t = num(row.cells[t]);
+    s.mag = v3(mx);
+    s.acc = v3(ax);
+    s.gyr = v3(gx);
+    b.samples.push_back(s);
+    b.ref.emplace_back(num(row.cells[qw]), num(row.cells[qw + 1]), num(row.cells[qw + 2]),
+                       num(row.cells[qw + 3]));
+    b.evaluate.push_back(num(row.cells[mv]) == 1.0);
+  }
+  return b;
+}
+
+struct HeadingError {
+  double rmseDeg = 0, maxDeg = 0;
+  std::size_t samples = 0;
+};
+
+/// BROAD's metric: the rotation about the vertical of estimate * reference^-1 per sample of the
+/// movement phase, one constant offset (optical vs magnetic frame) removed.
+inline HeadingError broadHeadingError(const BroadTrial& b,
+                                      const std::vector<Eigen::Quaterniond>& frdToNed) {
+  using namespace heading;
+  std::vector<double> e;
+  for (std::size_t i = 0; i < b.ref.size(); ++i) {
+    if (!b.evaluate[i] || !b.ref[i].coeffs().allFinite()) continue;
+    const Eigen::Quaterniond est(worldToNed(WorldFrame::kEnu).transpose() *
+                                 frdToNed[i].toRotationMatrix() * bodyToFrd(BodyFrame::kFlu));
+    const Eigen::Quaterniond d = est * b.ref[i].normalized().conjugate();
+    e.push_back(wrap180(2 * std::atan2(d.z(), d.w()) * kDegPerRad));
+  }
+  const double offset = wrap180(circularMeanDeg(e));
+  HeadingError r;
+  double sq = 0;
+  for (double x : e) {
+    const double y = wrap180(x - offset);
+    sq += y * y;
+    r.maxDeg = std::max(r.maxDeg, std::abs(y));
+  }
+  r.samples = e.size();
+  r.rmseDeg = e.empty() ? NAN : std::sqrt(sq / double(e.size()));
+  return r;
+}
+
+inline std::vector<Eigen::Quaterniond> attitudesOf(
+    const std::vector<heading::AttitudeEstimate>& estimates) {
+  std::vector<Eigen::Quaterniond> q;
+  q.reserve(estimates.size());
+  for (const auto& e : estimates) q.push_back(e.bodyToNed);
+  return q;
+}
+
+}  // namespace magcal::test
