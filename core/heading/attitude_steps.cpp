@@ -23,6 +23,11 @@ Eigen::Quaterniond rotationStep(const Eigen::Vector3d& rate, double dt) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rate.normalized()));
 }
 
+Eigen::Quaterniond twoSampleStep(const Eigen::Vector3d& w0, const Eigen::Vector3d& w1, double dt) {
+  const Eigen::Vector3d phi = 0.5 * (w0 + w1) * dt + (dt * dt / 12.0) * w0.cross(w1);
+  return rotationStep(phi, 1.0);
+}
+
 Eigen::Quaterniond headingRotation(double rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()));
 }

@@ -12,6 +12,14 @@ namespace magcal::heading {
 [[nodiscard]] Eigen::Quaterniond rotationToVertical(const Eigen::Vector3d& up);
 /// Body-frame rotation of constant rate (rad/s) over dt seconds.
 [[nodiscard]] Eigen::Quaterniond rotationStep(const Eigen::Vector3d& rate, double dt);
+/// Body-frame rotation over dt seconds between two rate samples w0 (start) and w1 (end), the rate
+/// taken as linear in between: the rotation vector (w0 + w1) dt / 2 + (w0 x w1) dt^2 / 12 (the
+/// two-sample coning correction of strapdown navigation, e.g. Savage, "Strapdown inertial
+/// navigation integration algorithm design", J. Guidance 21(1), 1998). The rate at one end alone
+/// would put the attitude half a sample ahead, and without the cross term a rate whose axis turns
+/// (coning) drifts the heading.
+[[nodiscard]] Eigen::Quaterniond twoSampleStep(const Eigen::Vector3d& w0, const Eigen::Vector3d& w1,
+                                               double dt);
 /// Rotation about the vertical (z up) by angle rad.
 [[nodiscard]] Eigen::Quaterniond headingRotation(double rad);
 

@@ -41,7 +41,10 @@ AttitudeEstimate RobustAttitudeFilter::update(const ImuSample& s) {
   const double dt = stepOf(s.t);
   if (s.gyr.allFinite()) {
     rest_.updateGyro(s.gyr);
-    gyrQuat_ = (gyrQuat_ * rotationStep(s.gyr - bias_.bias(), dt)).normalized();
+    const Eigen::Vector3d rate = s.gyr - bias_.bias();
+    const Eigen::Vector3d start = opt_.twoSampleIntegration ? lastRate_.value_or(rate) : rate;
+    gyrQuat_ = (gyrQuat_ * twoSampleStep(start, rate, dt)).normalized();
+    lastRate_ = rate;
   }
   accRejected_ = !(s.acc.allFinite() && s.acc.squaredNorm() > 0);
   if (!accRejected_) {

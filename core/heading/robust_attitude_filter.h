@@ -80,6 +80,7 @@ class RobustAttitudeFilter {
   RobustAttitudeOptions opt_;
   double periodS_;
   std::optional<double> lastT_;
+  std::optional<Eigen::Vector3d> lastRate_;                      ///< previous bias-free rate, rad/s
   Eigen::Quaterniond gyrQuat_ = Eigen::Quaterniond::Identity();  ///< body to almost-inertial
   Eigen::Quaterniond accQuat_ = Eigen::Quaterniond::Identity();  ///< almost-inertial to z-up
   double delta_ = 0;  ///< rad, heading correction about the vertical

@@ -3,6 +3,7 @@
 // ways, so no estimate lags the motion.
 #include <Eigen/LU>
 #include <cmath>
+#include <optional>
 
 #include "core/heading/attitude_steps.h"
 #include "core/heading/robust_attitude_filter.h"
@@ -114,10 +115,15 @@ std::vector<AttitudeEstimate> estimateAttitudeOffline(const std::vector<ImuSampl
   std::vector<Eigen::Vector3d> accInertial(n, Eigen::Vector3d::Zero());
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   bool haveAcc = false;
+  std::optional<Eigen::Vector3d> lastRate;
   for (std::size_t i = 0; i < n; ++i) {
     const ImuSample& s = samples[i];
-    if (s.gyr.allFinite())
-      q = (q * rotationStep(s.gyr - bias.bias[i], stepAt(samples, i, period))).normalized();
+    if (s.gyr.allFinite()) {
+      const Eigen::Vector3d rate = s.gyr - bias.bias[i];
+      const Eigen::Vector3d start = options.twoSampleIntegration ? lastRate.value_or(rate) : rate;
+      q = (q * twoSampleStep(start, rate, stepAt(samples, i, period))).normalized();
+      lastRate = rate;
+    }
     inertial[i] = q;
     // A missing accelerometer sample repeats the last one (it is held in the inertial frame).
     if (validAcc(s))

@@ -4,6 +4,7 @@
 // magnetic disturbance rejection", Information Fusion 91, 2023, and its documentation). The paper
 // chose them once on its own data and evaluated them unchanged on BROAD's 39 trials; this project
 // uses them unchanged as well, for every recording: none of them was chosen on a trial here.
+// The one departure from VQF is twoSampleIntegration (see attitude_steps.h).
 
 namespace magcal::heading {
 
@@ -14,6 +15,12 @@ struct RobustAttitudeOptions {
   double tauAccS = 3.0;
   /// s: time constant of the first-order heading correction by the magnetometer.
   double tauMagS = 9.0;
+
+  /// Integrate the rate as linear between samples with the coning term (second-order accurate);
+  /// false integrates the end-of-step rate alone, as VQF does (kept to reproduce VQF's figures).
+  /// Why it is on: the end rate leads the attitude by half a sample, which at BROAD's 28.6 Hz is
+  /// 17.5 ms, 1.6 deg at 90 deg/s; docs/heading-and-network.md has the figures of both.
+  bool twoSampleIntegration = true;
 
   bool motionBiasEstimation = true;  ///< gyro bias from the inclination corrections while moving
   bool restBiasEstimation = true;    ///< gyro bias from the mean rate while at rest

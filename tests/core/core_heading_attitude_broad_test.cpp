@@ -1,6 +1,14 @@
 // The robust attitude filter on every BROAD trial in tests/data/broad, against the figures of
 // VQF (Laidig and Seel 2023, default parameters) measured on these same files
 // (tests/data/broad/README.md). One fixed parameter set, VQF's published defaults, for all trials.
+//
+// Two checks per trial:
+//  - with the end-of-step rate integration VQF uses, this implementation must reproduce VQF's
+//    figures (within the 0.005 deg rounding of the table, plus 0.005 deg): the algorithm is
+//    VQF's, so the comparison below is like with like, and the reproduction's maximum error
+//    stands in for VQF's maximum, which the table does not give;
+//  - with the defaults (two-sample integration), real-time and offline heading RMSE must not
+//    exceed VQF's figures, and the real-time maximum must stay within 1.2x the reproduction's.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -29,7 +37,17 @@ const TrialFigures kTrials[] = {
     {"26_disturbed_phone_vibration_A_28p57Hz.csv", 2.84, 2.06},
 };
 
+// The table rounds to 0.01 deg; a faithful reproduction lands within half of that, and another
+// 0.005 deg allows for floating-point order and the final rounding of our own figure.
+constexpr double kReproductionTolerance = 0.01;
+// The bound on the maximum heading error, relative to VQF's.
+constexpr double kMaxErrorRatio = 1.2;
+
 class RobustAttitudeBroad : public ::testing::TestWithParam<TrialFigures> {};
+
+std::string trialName(const ::testing::TestParamInfo<TrialFigures>& info) {
+  return "Trial" + std::string(info.param.file).substr(0, 2);
+}
 
 }  // namespace
 
@@ -37,15 +55,27 @@ TEST_P(RobustAttitudeBroad, HeadingNoWorseThanVqf) {
   const TrialFigures& f = GetParam();
   const test::BroadTrial b = test::readBroadTrial(f.file);
   ASSERT_GT(b.samples.size(), 3000u);
+
+  RobustAttitudeOptions vqfLike;
+  vqfLike.twoSampleIntegration = false;
+  const test::HeadingError vqfRt =
+      test::broadHeadingError(b, test::attitudesOf(estimateAttitude(b.samples, vqfLike)));
+  const test::HeadingError vqfOff =
+      test::broadHeadingError(b, test::attitudesOf(estimateAttitudeOffline(b.samples, vqfLike)));
+  EXPECT_NEAR(vqfRt.rmseDeg, f.vqfRealTime, kReproductionTolerance);
+  EXPECT_NEAR(vqfOff.rmseDeg, f.vqfOffline, kReproductionTolerance);
+
   const test::HeadingError rt =
       test::broadHeadingError(b, test::attitudesOf(estimateAttitude(b.samples)));
   const test::HeadingError off =
       test::broadHeadingError(b, test::attitudesOf(estimateAttitudeOffline(b.samples)));
   std::printf(
-      "%.2s real-time %.3f deg (max %.2f, VQF %.2f)  offline %.3f deg (max %.2f, VQF %.2f)\n",
-      f.file, rt.rmseDeg, rt.maxDeg, f.vqfRealTime, off.rmseDeg, off.maxDeg, f.vqfOffline);
+      "| %.2s | %.3f / %.2f | %.3f / %.2f (VQF %.2f) | %.3f / %.2f | %.3f / %.2f (VQF %.2f) |\n",
+      f.file, rt.rmseDeg, rt.maxDeg, vqfRt.rmseDeg, vqfRt.maxDeg, f.vqfRealTime, off.rmseDeg,
+      off.maxDeg, vqfOff.rmseDeg, vqfOff.maxDeg, f.vqfOffline);
   EXPECT_LE(rt.rmseDeg, f.vqfRealTime);
+  EXPECT_LE(rt.maxDeg, kMaxErrorRatio * vqfRt.maxDeg);
   EXPECT_LE(off.rmseDeg, f.vqfOffline);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTrials, RobustAttitudeBroad, ::testing::ValuesIn(kTrials));
+INSTANTIATE_TEST_SUITE_P(AllTrials, RobustAttitudeBroad, ::testing::ValuesIn(kTrials), trialName);
