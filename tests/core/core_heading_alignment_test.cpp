@@ -68,3 +68,30 @@ TEST(TimeAlignment, HeadingResamplingTakesTheShortArcAcrossNorth) {
   const auto rate = headingRateDegS(tr, h);
   EXPECT_NEAR(rate[1], 4.0, 1e-9);
 }
+
+// Issue 9, item 5: lags that are not multiples of the sample period, with the reference on its own
+// clock and rate, are recovered to 2 ms (a tenth of a 50 Hz sample).
+TEST(TimeAlignment, RecoversLagsBetweenSamplesWithinTwoMilliseconds) {
+  const double dt = 0.02;
+  const double lags[] = {0.0371, 0.1234, 0.1409, 0.2571, -0.0893};
+  unsigned seed = 11;
+  for (const double lag : lags) {
+    for (const double refPeriod : {0.02, 0.01, 1.0 / 30.0}) {
+      std::mt19937 rng(seed++);
+      std::normal_distribution<double> noise(0.0, 3.0);
+      std::vector<double> ta, a, tr, r;
+      for (int i = 0; i < 2000; ++i) {
+        ta.push_back(i * dt);
+        a.push_back(turnRate(i * dt) + noise(rng));
+      }
+      // The reference clock starts 3.7 ms off the AHRS grid.
+      for (double t = 0.0037; t < 40.0; t += refPeriod) {
+        tr.push_back(t);
+        r.push_back(turnRate(t - lag) + noise(rng));
+      }
+      const AlignmentResult res = estimateOffset(ta, a, tr, r);
+      ASSERT_TRUE(res.valid);
+      EXPECT_NEAR(res.offsetS, lag, 0.002) << "lag " << lag << " reference period " << refPeriod;
+    }
+  }
+}
