@@ -2,7 +2,9 @@
 // Robust attitude filter for any motion: no assumed speed, no per-recording tuning. It follows
 // the approach published as VQF (D. Laidig and T. Seel, Information Fusion 91, 2023), written
 // here from the paper and its documentation:
-//  - the gyro rate (bias removed) is integrated into an "almost inertial" attitude;
+//  - the gyro rate (bias removed) is integrated into an "almost inertial" attitude, as linear
+//    between samples with the coning term (the one departure from VQF, which integrates the
+//    end-of-step rate; RobustAttitudeOptions::twoSampleIntegration);
 //  - the specific force, rotated into that frame, is low-pass filtered there (second-order
 //    Butterworth, tau 3 s). Linear accelerations of any motion average out in that frame while
 //    gravity does not, so no speed or motion model is needed; the inclination correction turns
