@@ -5,6 +5,7 @@
 #   ./magcal.sh test    setup + build + every test (GUI tests under Xvfb)
 #   ./magcal.sh demo    setup + build + open the workstation on the simulated AHRS and reference IMU
 #   ./magcal.sh bench   setup + build + run the benchmarks in bench/
+#   ./magcal.sh package setup + build + the Debian package (cpack -G DEB) in build/
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -21,6 +22,7 @@ PACKAGES=(
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5charts5-dev libqt5svg5-dev libqt5opengl5-dev  # GUI
   libvtk9-qt-dev libvtk9-dev libopenmpi-dev   # 3-D view (Debian's VTK references MPI)
   xvfb xauth libgl1-mesa-dri  # GUI tests and screenshots without a display
+  x11-utils                # xwininfo: the package test sees the installed workstation's window
   fonts-wqy-microhei       # CJK glyphs for the Simplified Chinese user interface
   clang libclang-rt-14-dev    # libFuzzer targets for the protocol codecs
 )
@@ -66,9 +68,17 @@ cmd_fuzz_build() {
   cmake --build "$dir" -j "$(nproc)" --target magcal_fuzzers
 }
 
+cmd_package() {
+  # cpack in the build tree, so `test` reuses the build; GUI, icons and man pages included.
+  (cd "$BUILD_DIR" && cpack -G DEB >&2)
+  log "package: $(ls -t "$BUILD_DIR"/magcal-workstation_*.deb | head -n 1)"
+}
+
 cmd_test() {
   cmd_setup
   cmd_build
+  # The package test (tests/packaging/test_package.sh) installs this .deb into a scratch root.
+  if [ -x "$BUILD_DIR/bin/magcal-workstation" ]; then cmd_package; fi
   if [ -f "$ROOT/device/fuzz/CMakeLists.txt" ]; then
     cmd_fuzz_build
     export MAGCAL_FUZZ_DIR="$BUILD_DIR-fuzz/bin"
@@ -107,5 +117,6 @@ case "${1:-}" in
   test) cmd_test ;;
   demo) cmd_demo ;;
   bench) cmd_bench ;;
-  *) echo "usage: $0 setup|build|test|demo|bench" >&2; exit 64 ;;
+  package) cmd_setup; cmd_build; cmd_package ;;
+  *) echo "usage: $0 setup|build|test|demo|bench|package" >&2; exit 64 ;;
 esac
