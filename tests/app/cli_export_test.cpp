@@ -100,6 +100,10 @@ TEST(CliExportTest, UsageAndRefusals) {
   EXPECT_NE(badFormat.err.find("ardupilot|px4|motioncal-eeprom|c-header|matlab"), std::string::npos)
       << badFormat.err;
   EXPECT_EQ(runMagcal("export " + q(cal) + " --format px4").status, 64);  // no -o
+  const auto stray =
+      runMagcal("export " + q(cal) + " --format matlab --sysid 2 -o " + q(dir / "x"));
+  EXPECT_EQ(stray.status, 64);
+  EXPECT_NE(stray.err.find("--sysid does not apply"), std::string::npos) << stray.err;
 
   // A calibration whose W holds a 5 deg rotation: symmetric-only targets refuse it.
   auto file = magcal::io::readCalibrationFile(cal.string());

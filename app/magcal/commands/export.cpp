@@ -23,6 +23,18 @@ int runExport(const std::vector<std::string>& argv) {
   const std::string output = args.value("-o").value_or(args.value("--output").value_or(""));
   if (output.empty()) throw UsageError("option -o FILE is required");
 
+  using exporting::ExportFormat;
+  auto onlyFor = [&](const std::string& option, std::initializer_list<ExportFormat> formats) {
+    if (!args.value(option)) return;
+    for (auto f : formats)
+      if (f == *format) return;
+    throw UsageError(option + " does not apply to --format " + formatText);
+  };
+  onlyFor("--instance", {ExportFormat::ArduPilot, ExportFormat::Px4});
+  onlyFor("--sysid", {ExportFormat::Px4});
+  onlyFor("--compid", {ExportFormat::Px4});
+  onlyFor("--name", {ExportFormat::CHeader});
+
   exporting::ExportOptions options;
   options.source = calPath;
   options.asymmetric = args.flag("--drop-rotation") ? exporting::AsymmetricMatrix::DropRotation
