@@ -23,6 +23,8 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri  # GUI tests and screenshots without a display
   fonts-wqy-microhei       # CJK glyphs for the Simplified Chinese user interface
   clang libclang-rt-14-dev    # libFuzzer targets for the protocol codecs
+  libsqlite3-dev libpq-dev    # calibration history: embedded SQLite file, or a shared PostgreSQL
+  postgresql               # a real server for the history tests (a private cluster, see test_postgres_start)
 )
 
 # ccache hits across clones of the repository (CI builds a fresh clone in another folder).
@@ -66,9 +68,49 @@ cmd_fuzz_build() {
   cmake --build "$dir" -j "$(nproc)" --target magcal_fuzzers
 }
 
+# The history tests' PostgreSQL: a private, throw-away cluster on a Unix socket in a temporary
+# folder (no TCP port, no system service touched). PostgreSQL refuses to run as root, so as root
+# the server runs as the 'postgres' user the Debian package creates. Exports MAGCAL_TEST_PG; if it
+# cannot start, the PostgreSQL tests skip on a developer machine and fail in CI (CI=true).
+PG_TEST_DIR=""
+PG_TEST_BIN=""
+test_postgres_start() {
+  [ -n "${MAGCAL_TEST_PG:-}" ] && return 0
+  PG_TEST_BIN=$(ls -d /usr/lib/postgresql/*/bin 2>/dev/null | sort -V | tail -n 1)
+  if [ -z "$PG_TEST_BIN" ] || [ ! -x "$PG_TEST_BIN/initdb" ]; then
+    log "PostgreSQL server not installed: history tests run on SQLite only"
+    return 1
+  fi
+  local as=()
+  PG_TEST_DIR=$(mktemp -d /tmp/magcal-pg.XXXXXX)
+  if [ "$(id -u)" -eq 0 ]; then
+    as=(runuser -u postgres --)
+    chown postgres "$PG_TEST_DIR"
+  fi
+  "${as[@]}" "$PG_TEST_BIN/initdb" -D "$PG_TEST_DIR/data" -U magcal --auth=trust -E UTF8 >"$PG_TEST_DIR/initdb.log" 2>&1 &&
+    "${as[@]}" "$PG_TEST_BIN/pg_ctl" -D "$PG_TEST_DIR/data" -l "$PG_TEST_DIR/server.log" -w -t 60 \
+      -o "-k $PG_TEST_DIR -c listen_addresses=''" start >/dev/null &&
+    "${as[@]}" "$PG_TEST_BIN/createdb" -h "$PG_TEST_DIR" -U magcal magcal_test || {
+    log "PostgreSQL test server did not start (logs in $PG_TEST_DIR)"
+    return 1
+  }
+  export MAGCAL_TEST_PG="host=$PG_TEST_DIR user=magcal dbname=magcal_test"
+  log "PostgreSQL test server running: MAGCAL_TEST_PG=\"$MAGCAL_TEST_PG\""
+}
+
+test_postgres_stop() {
+  [ -n "$PG_TEST_DIR" ] || return 0
+  local as=()
+  [ "$(id -u)" -eq 0 ] && as=(runuser -u postgres --)
+  "${as[@]}" "$PG_TEST_BIN/pg_ctl" -D "$PG_TEST_DIR/data" -m fast -w stop >/dev/null 2>&1 || true
+  rm -rf "$PG_TEST_DIR"
+}
+
 cmd_test() {
   cmd_setup
   cmd_build
+  test_postgres_start || true
+  trap test_postgres_stop EXIT
   if [ -f "$ROOT/device/fuzz/CMakeLists.txt" ]; then
     cmd_fuzz_build
     export MAGCAL_FUZZ_DIR="$BUILD_DIR-fuzz/bin"

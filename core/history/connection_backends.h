@@ -7,7 +7,8 @@
 
 namespace magcal::history {
 
-std::unique_ptr<SqlConnection> openSqlite(const std::string& path, bool createIfMissing);
+std::unique_ptr<SqlConnection> openSqlite(const std::string& path, bool createIfMissing,
+                                          int lockWaitMs);
 std::unique_ptr<SqlConnection> openPostgres(const std::string& connectionString);
 
 }  // namespace magcal::history

@@ -45,8 +45,8 @@ ValidationFigures validationOf(const FitResult& fit) {
   return v;
 }
 
-HistoryStore HistoryStore::open(const std::string& target, bool createIfMissing) {
-  return HistoryStore(openSqlConnection(target, createIfMissing));
+HistoryStore HistoryStore::open(const std::string& target, bool createIfMissing, int lockWaitMs) {
+  return HistoryStore(openSqlConnection(target, createIfMissing, lockWaitMs));
 }
 
 HistoryStore::HistoryStore(std::unique_ptr<SqlConnection> connection)

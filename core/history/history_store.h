@@ -48,7 +48,8 @@ struct HistoryRecord {
 class HistoryStore {
  public:
   /// Opens (see openSqlConnection) and migrates. SqlError naming the database on failure.
-  static HistoryStore open(const std::string& target, bool createIfMissing = true);
+  static HistoryStore open(const std::string& target, bool createIfMissing = true,
+                           int lockWaitMs = kDefaultLockWaitMs);
   explicit HistoryStore(std::unique_ptr<SqlConnection> connection);
 
   /// Adds a record in one transaction; returns its id.

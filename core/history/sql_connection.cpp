@@ -81,9 +81,10 @@ std::string redactedTarget(const std::string& target) {
   return std::regex_replace(s, queryPassword, "$1***");
 }
 
-std::unique_ptr<SqlConnection> openSqlConnection(const std::string& target, bool createIfMissing) {
+std::unique_ptr<SqlConnection> openSqlConnection(const std::string& target, bool createIfMissing,
+                                                 int lockWaitMs) {
   if (isPostgresTarget(target)) return openPostgres(target);
-  return openSqlite(target, createIfMissing);
+  return openSqlite(target, createIfMissing, lockWaitMs);
 }
 
 Transaction::Transaction(SqlConnection& connection) : connection_(connection) {

@@ -63,10 +63,17 @@ class SqlConnection {
   virtual void rollback() noexcept = 0;
 };
 
+/// How long a SQLite writer waits for another process's transaction before reporting "locked". A
+/// history insert holds the lock for milliseconds (80 inserts from two processes take about 3 s
+/// on the 2-core CI machine, core_history_store_test); 10 s covers a slow disk and a queue of
+/// writers without letting a stuck process hang the caller.
+inline constexpr int kDefaultLockWaitMs = 10000;
+
 /// Opens `target`: a postgresql:// or postgres:// URI, or a libpq keyword string
 /// ("host=... dbname=..."), goes to PostgreSQL; anything else is a SQLite file path. A missing
 /// SQLite file is created only when `createIfMissing`.
-std::unique_ptr<SqlConnection> openSqlConnection(const std::string& target, bool createIfMissing);
+std::unique_ptr<SqlConnection> openSqlConnection(const std::string& target, bool createIfMissing,
+                                                 int lockWaitMs = kDefaultLockWaitMs);
 
 /// True when `target` names a PostgreSQL database rather than a SQLite file.
 bool isPostgresTarget(const std::string& target);

@@ -11,11 +11,6 @@
 namespace magcal::history {
 namespace {
 
-// How long a writer waits for another process's transaction before reporting "locked". A
-// history insert holds the lock for milliseconds; 10 s covers a slow disk and a queue of
-// stations without letting a stuck process hang the caller.
-constexpr int kBusyTimeoutMs = 10000;
-
 SqlFailure failureOf(int code) {
   switch (code & 0xff) {
     case SQLITE_BUSY:
@@ -39,7 +34,8 @@ SqlFailure failureOf(int code) {
 
 class SqliteConnection final : public SqlConnection {
  public:
-  SqliteConnection(const std::string& path, bool createIfMissing) : name_(path) {
+  SqliteConnection(const std::string& path, bool createIfMissing, int lockWaitMs)
+      : name_(path), lockWaitMs_(lockWaitMs) {
     if (!createIfMissing && !std::filesystem::exists(path))
       throw SqlError(SqlFailure::Unreachable, name_, "no such file (nothing recorded yet?)");
     const int flags =
@@ -52,7 +48,7 @@ class SqliteConnection final : public SqlConnection {
       throw SqlError(failureOf(rc), name_, "cannot open: " + why);
     }
     sqlite3_extended_result_codes(db_, 1);
-    sqlite3_busy_timeout(db_, kBusyTimeoutMs);
+    sqlite3_busy_timeout(db_, lockWaitMs_);
     exec("PRAGMA foreign_keys = ON");
   }
   ~SqliteConnection() override { sqlite3_close(db_); }
@@ -90,8 +86,7 @@ class SqliteConnection final : public SqlConnection {
   [[noreturn]] void fail(int rc, const std::string& why) {
     std::string reason = why;
     if (failureOf(rc) == SqlFailure::Locked)
-      reason += " (another process held it for more than " + std::to_string(kBusyTimeoutMs / 1000) +
-                " s)";
+      reason += " (another process held it for more than " + std::to_string(lockWaitMs_) + " ms)";
     if (failureOf(rc) == SqlFailure::Corrupt) reason += " (not a SQLite database, or damaged)";
     throw SqlError(failureOf(rc), name_, reason);
   }
@@ -135,13 +130,15 @@ class SqliteConnection final : public SqlConnection {
   }
 
   std::string name_;
+  int lockWaitMs_;
   sqlite3* db_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<SqlConnection> openSqlite(const std::string& path, bool createIfMissing) {
-  return std::make_unique<SqliteConnection>(path, createIfMissing);
+std::unique_ptr<SqlConnection> openSqlite(const std::string& path, bool createIfMissing,
+                                          int lockWaitMs) {
+  return std::make_unique<SqliteConnection>(path, createIfMissing, lockWaitMs);
 }
 
 }  // namespace magcal::history

@@ -305,6 +305,26 @@ TEST(HistoryErrors, MissingFileIsNotCreatedForReading) {
   }
 }
 
+TEST(HistoryErrors, LockHeldTooLongIsReportedAsLockedAndNothingIsWritten) {
+  test::TestDatabase db("sqlite", "locked");
+  (void)HistoryStore::open(db.target());
+  auto holder = openSqlConnection(db.target(), false);
+  holder->beginWrite();  // another writer's transaction that does not end
+  auto store = HistoryStore::open(db.target(), false, 300);
+  try {
+    store.add(recordFor("SN-L", 1.0, ""));
+    FAIL() << "wrote through a held lock";
+  } catch (const SqlError& e) {
+    EXPECT_EQ(e.kind(), SqlFailure::Locked);
+    EXPECT_NE(std::string(e.what()).find("locked"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(db.target()), std::string::npos) << e.what();
+  }
+  holder->rollback();
+  EXPECT_EQ(store.count(), 0);
+  store.add(recordFor("SN-L", 1.0, ""));  // once the lock is gone, writing works
+  EXPECT_EQ(store.count(), 1);
+}
+
 TEST(HistoryErrors, UnreachableServerIsNamedWithoutItsPassword) {
   const std::string target =
       "host=/nonexistent-magcal-socket-dir dbname=magcal user=station password=secret";

@@ -2,12 +2,14 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/magcal/arguments.h"
 #include "app/magcal/command_registry.h"
 #include "app/magcal/commands/cli_support.h"
 #include "app/magcal/commands/fit_gyro.h"
+#include "app/magcal/commands/history_cli_support.h"
 #include "core/calibration/fit.h"
 #include "core/io/calibration_file.h"
 #include "core/io/magnetometer_reader.h"
@@ -36,9 +38,28 @@ void scaleOutput(FitResult& result, double s) {
   result.magnitudeSpreadAfter *= s;
 }
 
+// One history record for this fit: no device was involved, so the identity is what was given.
+std::int64_t recordFit(history::HistoryStore& store, const Arguments& args,
+                       const io::CalibrationFile& file, const std::string& report) {
+  history::HistoryRecord record;
+  record.kind = "fit";
+  record.recordedUtc = file.provenance.createdUtc;
+  record.station = stationName(args);
+  record.operatorName = operatorName(args);
+  record.device = {args.value("--device-model", ""), args.value("--device-serial", ""),
+                   args.value("--device-firmware", ""), args.value("--device-protocol", "")};
+  record.calibration = file;
+  record.validation = history::validationOf(file.fit);
+  record.report = report;
+  return withHistoryErrors([&] { return store.add(record); });
+}
+
 int runFit(const std::vector<std::string>& argv) {
-  const Arguments args(argv, {"--model", "--location", "--date", "-o", "--output", "--wmm-file"},
-                       {"--robust", "--json"});
+  const Arguments args(
+      argv,
+      {"--model", "--location", "--date", "-o", "--output", "--wmm-file", "--history", "--operator",
+       "--station", "--device-model", "--device-serial", "--device-firmware", "--device-protocol"},
+      {"--robust", "--json"});
   args.requirePositional(1, "one INPUT file");
   const std::string input = args.positional()[0];
   const std::string output = args.value("-o").value_or(args.value("--output").value_or(""));
@@ -51,6 +72,9 @@ int runFit(const std::vector<std::string>& argv) {
   }
   options.robust = args.flag("--robust");
   const auto expected = expectedField(args);
+  // Opened before the fit, so an unreachable database stops the run before any output.
+  std::optional<history::HistoryStore> store;
+  if (auto db = args.value("--history")) store.emplace(openHistory(*db, true));
 
   const std::string bytes = io::readTextFile(input);
   const auto data = io::parseMagnetometer(bytes, input);
@@ -107,6 +131,8 @@ int runFit(const std::vector<std::string>& argv) {
   file.provenance.createdUtc = io::utcNowIso8601();
   file.provenance.software = "magcal " MAGCAL_VERSION;
   io::writeCalibrationFile(output, file);
+  std::optional<std::int64_t> recordId;
+  if (store) recordId = recordFit(*store, args, file, report);
 
   if (args.flag("--json")) {
     std::cout << io::toJson(file).dump(2) << "\n";
@@ -122,6 +148,9 @@ int runFit(const std::vector<std::string>& argv) {
                   file.fit.calibration.fieldStrength);
     std::cout << "output unit: " << file.outputUnit << "\nwrote " << output << "\n";
   }
+  if (recordId)  // stderr under --json, so stdout stays one JSON document
+    (args.flag("--json") ? std::cerr : std::cout)
+        << "recorded as history record " << *recordId << " in " << store->name() << "\n";
   return file.fit.verdict.pass ? kOk : kFailure;
 }
 
@@ -131,10 +160,16 @@ MAGCAL_REGISTER_COMMAND(Command{
     "fit", "fit a magnetometer calibration to a recording",
     "usage: magcal fit INPUT [--model auto|sphere|diag|full] [--robust]\n"
     "                  [--location LAT,LON[,ALT_M]] [--date YYYY-MM-DD] -o CAL.json [--json]\n"
+    "                  [--history DB [--device-serial S] [--device-model M]\n"
+    "                   [--device-firmware F] [--device-protocol P] [--operator NAME]\n"
+    "                   [--station NAME]]\n"
     "  INPUT: CSV with a header naming the field columns (mx,my,mz / mag_x,... / x,y,z /\n"
     "  \"Magnetometer X (uT)\" ...), Magneto's 'x y z' text, or a MotionCal Raw: log.\n"
     "  --location/--date: expected field from WMM2025 for the verdict, and to scale output\n"
     "  to uT when the input unit is unknown. --json prints the calibration file on stdout.\n"
+    "  --history DB: records the fit in a calibration history (a SQLite file, created if\n"
+    "  missing, or a postgresql:// URI / libpq keyword string; see 'magcal help history').\n"
+    "  Operator and station default to $MAGCAL_OPERATOR / $USER and $MAGCAL_STATION / host name.\n"
     "  Exit status: 0 verdict pass, 1 verdict fail (CAL.json still written), 2 bad input,\n"
     "  64 usage.",
     runFit});
