@@ -133,6 +133,18 @@ std::int64_t HistoryStore::count() {
 int HistoryStore::schemaVersion() { return history::schemaVersion(*connection_); }
 
 HistoryRecord HistoryStore::recordOf(const SqlRow& row) {
+  try {
+    return parseRecord(row);
+  } catch (const std::invalid_argument& e) {  // text where a number belongs: edited by hand?
+    throw SqlError(SqlFailure::Corrupt, name(),
+                   "record " + row.text(0) + ": a numeric column holds text (" + e.what() + ")");
+  } catch (const std::out_of_range& e) {
+    throw SqlError(SqlFailure::Corrupt, name(),
+                   "record " + row.text(0) + ": a number out of range (" + e.what() + ")");
+  }
+}
+
+HistoryRecord HistoryStore::parseRecord(const SqlRow& row) {
   HistoryRecord r;
   r.id = row.integer(0);
   r.recordedUtc = row.text(1);

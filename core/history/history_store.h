@@ -65,6 +65,7 @@ class HistoryStore {
 
  private:
   HistoryRecord recordOf(const SqlRow& row);
+  HistoryRecord parseRecord(const SqlRow& row);
   std::unique_ptr<SqlConnection> connection_;
 };
 

@@ -216,6 +216,33 @@ TEST_P(HistoryStoreTest, FailedWritesLeaveNothingBehind) {
   EXPECT_EQ(store.count(), 2);
 }
 
+TEST_P(HistoryStoreTest, DamagedRecordIsReportedAsCorruptNamingIt) {
+  auto store = HistoryStore::open(target());
+  const auto id = store.add(recordFor("SN-C", 1.0, ""));
+  store.connection().query("UPDATE calibration_session SET calibration_json = ? WHERE id = ?",
+                           {std::string("{\"hard_iron\": [1, 2"), id});
+  try {
+    (void)store.find(id);
+    FAIL() << "a damaged calibration was read";
+  } catch (const SqlError& e) {
+    EXPECT_EQ(e.kind(), SqlFailure::Corrupt);
+    EXPECT_NE(std::string(e.what()).find("record " + std::to_string(id)), std::string::npos)
+        << e.what();
+  }
+  if (GetParam() != "sqlite") return;  // PostgreSQL's typed columns refuse text outright
+  const auto other = store.add(recordFor("SN-C", 2.0, ""));
+  store.connection().query("UPDATE calibration_session SET residual_rms = 'n/a' WHERE id = ?",
+                           {other});
+  try {
+    (void)store.find(other);
+    FAIL() << "text in a numeric column was read";
+  } catch (const SqlError& e) {
+    EXPECT_EQ(e.kind(), SqlFailure::Corrupt);
+    EXPECT_NE(std::string(e.what()).find("numeric column holds text"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_P(HistoryStoreTest, TwoProcessesWritingAtOnceLoseNothing) {
   // Both processes open the fresh database (migrating it) and write as fast as they can, released
   // together by one byte on a pipe.

@@ -132,7 +132,12 @@ int runFit(const std::vector<std::string>& argv) {
   file.provenance.software = "magcal " MAGCAL_VERSION;
   io::writeCalibrationFile(output, file);
   std::optional<std::int64_t> recordId;
-  if (store) recordId = recordFit(*store, args, file, report);
+  try {
+    if (store) recordId = recordFit(*store, args, file, report);
+  } catch (const std::exception&) {
+    std::cerr << "magcal fit: " << output << " was written but is not in the history:\n";
+    throw;
+  }
 
   if (args.flag("--json")) {
     std::cout << io::toJson(file).dump(2) << "\n";
