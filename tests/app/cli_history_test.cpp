@@ -186,6 +186,25 @@ TEST_P(CliHistoryTest, RollbackWritesTheStoredCalibrationAndRecordsIt) {
       << shown["write_back_trace"];
 }
 
+TEST_P(CliHistoryTest, FailedRollbackIsRecordedWithTheFailingStep) {
+  fitRecorded("a", 3, "SN-F");
+  // The reference speaks Xsens: the mahrs write gets no answer.
+  e2e::Sim sim({"--ahrs", "none", "--reference", "xsens"});
+  ASSERT_TRUE(sim.info.is_object());
+  std::string log;
+  const int rc = e2e::run(e2e::bin("magcal") + " history --db " + db() +
+                              " rollback 1 --timeout-ms 300 --port " +
+                              sim.info.at("reference").get<std::string>(),
+                          &log);
+  EXPECT_EQ(rc, 1) << log;
+  EXPECT_NE(log.find("rollback failed"), std::string::npos) << log;
+  const json all = history("list");
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[1]["kind"], "rollback");
+  EXPECT_EQ(all[1]["rollback_of"], 1);
+  EXPECT_EQ(all[1]["write_back"].get<std::string>().rfind("failed: ", 0), 0u) << all[1];
+}
+
 TEST_P(CliHistoryTest, MissingRecordIsBadInput) {
   fitRecorded("a", 3, "SN-1");
   const auto r = runMagcal("history --db " + db() + " show 999");
