@@ -25,7 +25,8 @@ RobustAttitudeFilter::RobustAttitudeFilter(double periodS, RobustAttitudeOptions
       rest_(options, periodS_),
       bias_(options, periodS_),
       magDetector_(options, periodS_),
-      magGain_(options, periodS_) {}
+      magGain_(options, periodS_),
+      speed_(options.forwardSpeed, periodS_) {}
 
 double RobustAttitudeFilter::stepOf(double t) {
   double dt = periodS_;
@@ -49,11 +50,22 @@ AttitudeEstimate RobustAttitudeFilter::update(const ImuSample& s) {
   accRejected_ = !(s.acc.allFinite() && s.acc.squaredNorm() > 0);
   if (!accRejected_) {
     rest_.updateAcc(s.acc);
-    correctInclination(s.acc);
+    correctInclination(s.gyr.allFinite() ? withoutCentripetal(s.acc, s.gyr) : s.acc);
   }
   magRejected_ = true;
   if (s.mag && s.mag->allFinite() && s.mag->squaredNorm() > 0) correctHeading(*s.mag);
   return estimate();
+}
+
+Eigen::Vector3d RobustAttitudeFilter::withoutCentripetal(const Eigen::Vector3d& acc,
+                                                         const Eigen::Vector3d& gyr) {
+  if (!opt_.forwardSpeedEstimation) return acc;
+  const Eigen::Vector3d rate = gyr - bias_.bias();
+  // Gravity's specific force (z up, |g| from the filtered specific force) seen in the body.
+  const double g = accLp_.started() ? accLp_.output().norm() : acc.norm();
+  const Eigen::Vector3d gravityBody = tiltOnly().conjugate() * Eigen::Vector3d(0, 0, g);
+  speed_.update(rate, acc.y() - gravityBody.y());
+  return acc - ForwardSpeedEstimator::centripetal(rate, speed_.speed());
 }
 
 void RobustAttitudeFilter::correctInclination(const Eigen::Vector3d& acc) {
@@ -84,6 +96,7 @@ AttitudeEstimate RobustAttitudeFilter::estimate() const {
   e.bodyToNed = zUpToNed(headingRotation(delta_) * tiltOnly());
   e.gyroBias = bias_.bias();
   e.gyroBiasSigma = bias_.sigma();
+  e.forwardSpeed = speed_.speed();
   e.atRest = rest_.atRest();
   e.accRejected = accRejected_;
   e.magRejected = magRejected_;

@@ -9,6 +9,9 @@
 //    Butterworth, tau 3 s). Linear accelerations of any motion average out in that frame while
 //    gravity does not, so no speed or motion model is needed; the inclination correction turns
 //    the filtered vector to the vertical;
+//  - turning while moving forward adds a centripetal acceleration that does not average out in
+//    any frame; it is removed with a forward speed regressed from the turns (not part of VQF;
+//    forward_speed_estimator.h);
 //  - the magnetometer corrects heading only, as a separate first-order filter (tau 9 s) on the
 //    angle between the horizontal field and north, so a disturbed field never tilts the estimate;
 //  - field samples whose strength or dip leave the learned reference are rejected;
@@ -47,6 +50,7 @@ struct AttitudeEstimate {
   Eigen::Quaterniond bodyToNed = Eigen::Quaterniond::Identity();  ///< FRD to NED (magnetic)
   Eigen::Vector3d gyroBias = Eigen::Vector3d::Zero();             ///< rad/s, FRD
   double gyroBiasSigma = 0;                                       ///< rad/s
+  double forwardSpeed = 0;  ///< m/s along body x, estimated from the turns (0 when off)
   bool atRest = false;
   bool accRejected = false;       ///< accelerometer sample not finite or zero: not used
   bool magRejected = false;       ///< field sample missing or judged disturbed: not used
@@ -70,11 +74,14 @@ class RobustAttitudeFilter {
   /// Internal state for the offline mode: bias covariance (rad/s)^2 and the disturbance flag.
   [[nodiscard]] const Eigen::Matrix3d& biasCovariance() const { return bias_.covariance(); }
   [[nodiscard]] bool magDisturbed() const { return magDetector_.disturbed(); }
+  [[nodiscard]] double speedInformation() const { return speed_.information(); }
   [[nodiscard]] const RobustAttitudeOptions& options() const { return opt_; }
   [[nodiscard]] double period() const { return periodS_; }
 
  private:
   double stepOf(double t);
+  /// The accelerometer without the centripetal acceleration of moving forward while turning.
+  Eigen::Vector3d withoutCentripetal(const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr);
   void correctInclination(const Eigen::Vector3d& acc);
   void correctHeading(const Eigen::Vector3d& mag);
   [[nodiscard]] Eigen::Quaterniond tiltOnly() const { return accQuat_ * gyrQuat_; }
@@ -90,6 +97,7 @@ class RobustAttitudeFilter {
   RestDetector rest_;
   GyroBiasEstimator bias_;
   MagneticDisturbanceDetector magDetector_;
+  ForwardSpeedEstimator speed_;
   HeadingGain magGain_;
   double accElapsedS_ = 0;
   bool accRejected_ = false, magRejected_ = true;

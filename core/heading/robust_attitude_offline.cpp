@@ -14,6 +14,7 @@ namespace {
 struct BiasTrack {
   std::vector<Eigen::Vector3d> bias;
   std::vector<double> sigma;
+  std::vector<double> speed;  ///< forward speed, m/s, both runs fused
   std::vector<bool> rest, magDisturbed;
 };
 
@@ -32,7 +33,9 @@ BiasTrack fuseBias(const std::vector<ImuSample>& samples, double period,
   track.sigma.resize(n);
   track.rest.resize(n);
   track.magDisturbed.resize(n);
+  track.speed.resize(n);
   std::vector<Eigen::Matrix3d> info(n);
+  std::vector<double> speedInfo(n);
   RobustAttitudeFilter forward(period, options);
   for (std::size_t i = 0; i < n; ++i) {
     const AttitudeEstimate e = forward.update(samples[i]);
@@ -40,6 +43,8 @@ BiasTrack fuseBias(const std::vector<ImuSample>& samples, double period,
     track.bias[i] = info[i] * e.gyroBias;
     track.rest[i] = e.atRest;
     track.magDisturbed[i] = forward.magDisturbed();
+    speedInfo[i] = forward.speedInformation();
+    track.speed[i] = speedInfo[i] * e.forwardSpeed;
   }
   RobustAttitudeFilter backward(period, options);
   for (std::size_t j = n; j-- > 0;) {
@@ -47,13 +52,16 @@ BiasTrack fuseBias(const std::vector<ImuSample>& samples, double period,
     s.t = -s.t;
     s.gyr = -s.gyr;
     const AttitudeEstimate e = backward.update(s);
-    const Eigen::Matrix3d infoBack = backward.biasCovariance().inverse();
-    const Eigen::Matrix3d cov = (info[j] + infoBack).inverse();
-    track.bias[j] = cov * (track.bias[j] - infoBack * e.gyroBias);
+    const Eigen::Matrix3d infoBiasBack = backward.biasCovariance().inverse();
+    const Eigen::Matrix3d cov = (info[j] + infoBiasBack).inverse();
+    track.bias[j] = cov * (track.bias[j] - infoBiasBack * e.gyroBias);
     track.sigma[j] = std::min(std::sqrt(cov.cwiseAbs().rowwise().sum().maxCoeff()),
                               options.biasSigmaInitDegS * M_PI / 180.0);
     track.rest[j] = track.rest[j] || e.atRest;
     track.magDisturbed[j] = track.magDisturbed[j] && backward.magDisturbed();
+    // Reversed time reverses the velocity and the rate, so the backward run sees minus the speed.
+    const double infoBack = backward.speedInformation(), sum = speedInfo[j] + infoBack;
+    track.speed[j] = sum > 0 ? (track.speed[j] - infoBack * e.forwardSpeed) / sum : 0.0;
   }
   return track;
 }
@@ -126,7 +134,11 @@ std::vector<AttitudeEstimate> estimateAttitudeOffline(const std::vector<ImuSampl
     }
     inertial[i] = q;
     // A missing accelerometer sample repeats the last one (it is held in the inertial frame).
-    if (validAcc(s))
+    if (validAcc(s) && s.gyr.allFinite() && options.forwardSpeedEstimation)
+      accInertial[i] =
+          q * (s.acc - ForwardSpeedEstimator::centripetal(s.gyr - bias.bias[i], bias.speed[i])),
+      haveAcc = true;
+    else if (validAcc(s))
       accInertial[i] = q * s.acc, haveAcc = true;
     else if (i > 0)
       accInertial[i] = accInertial[i - 1];
@@ -166,6 +178,7 @@ std::vector<AttitudeEstimate> estimateAttitudeOffline(const std::vector<ImuSampl
     e.bodyToNed = zUpToNed(headingRotation(delta[i]) * tilted[i]);
     e.gyroBias = bias.bias[i];
     e.gyroBiasSigma = bias.sigma[i];
+    e.forwardSpeed = options.forwardSpeedEstimation ? bias.speed[i] : 0.0;
     e.atRest = bias.rest[i];
     e.accRejected = !validAcc(samples[i]);
     e.magRejected = !hasField[i] || bias.magDisturbed[i];

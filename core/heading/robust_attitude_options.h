@@ -4,7 +4,9 @@
 // magnetic disturbance rejection", Information Fusion 91, 2023, and its documentation). The paper
 // chose them once on its own data and evaluated them unchanged on BROAD's 39 trials; this project
 // uses them unchanged as well, for every recording: none of them was chosen on a trial here.
-// The one departure from VQF is twoSampleIntegration (see attitude_steps.h).
+// Two additions to VQF: twoSampleIntegration (attitude_steps.h) and forwardSpeedEstimation
+// (forward_speed_estimator.h).
+#include "core/heading/forward_speed_estimator.h"
 
 namespace magcal::heading {
 
@@ -21,6 +23,11 @@ struct RobustAttitudeOptions {
   /// Why it is on: the end rate leads the attitude by half a sample, which at BROAD's 28.6 Hz is
   /// 17.5 ms, 1.6 deg at 90 deg/s; docs/heading-and-network.md has the figures of both.
   bool twoSampleIntegration = true;
+
+  /// Remove the centripetal acceleration of turning while moving forward, with a speed estimated
+  /// from the turns (forward_speed_estimator.h); false is VQF's behaviour.
+  bool forwardSpeedEstimation = true;
+  ForwardSpeedOptions forwardSpeed;
 
   bool motionBiasEstimation = true;  ///< gyro bias from the inclination corrections while moving
   bool restBiasEstimation = true;    ///< gyro bias from the mean rate while at rest

@@ -3,7 +3,8 @@
 // (tests/data/broad/README.md). One fixed parameter set, VQF's published defaults, for all trials.
 //
 // Two checks per trial:
-//  - with the end-of-step rate integration VQF uses, this implementation must reproduce VQF's
+//  - with the end-of-step rate integration VQF uses and no forward-speed estimation, this
+//    implementation must reproduce VQF's
 //    figures (within the 0.005 deg rounding of the table, plus 0.005 deg): the algorithm is
 //    VQF's, so the comparison below is like with like, and the reproduction's maximum error
 //    stands in for VQF's maximum, which the table does not give;
@@ -58,6 +59,7 @@ TEST_P(RobustAttitudeBroad, HeadingNoWorseThanVqf) {
 
   RobustAttitudeOptions vqfLike;
   vqfLike.twoSampleIntegration = false;
+  vqfLike.forwardSpeedEstimation = false;
   const test::HeadingError vqfRt =
       test::broadHeadingError(b, test::attitudesOf(estimateAttitude(b.samples, vqfLike)));
   const test::HeadingError vqfOff =

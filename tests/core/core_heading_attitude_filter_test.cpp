@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 
@@ -154,45 +155,53 @@ TEST(RobustAttitudeFilter, OfflineIsConvergedFromTheFirstSample) {
   EXPECT_LT(angleDeg(offline.back().bodyToNed, truth), 1.0);
 }
 
-// The simulated walk (steps, 90 deg turns at 5 km/h with their centripetal acceleration, hand
-// tilt; no speed given to the filter). A known limit, asserted so that it cannot get worse
-// unnoticed: the turns' accelerations pull VQF's motion bias estimate off by about 0.01 rad/s even
-// when the gyro has no bias, and the tilt error is about 1.3-1.4 deg RMS (the EKF's walking
-// preset, told the speed, reaches 0.09). It must still stay well below the accelerometer's own
-// tilt error and finite.
-TEST(RobustAttitudeFilter, WalkTiltWithoutAMotionModel) {
-  magcal::sim::WalkOptions w;
-  w.durationS = 200;
-  const magcal::sim::HeadingScenario s = magcal::sim::simulateWalk(w);
-  std::vector<ImuSample> samples(s.t.size());
-  for (std::size_t i = 0; i < s.t.size(); ++i) {
-    samples[i].t = s.t[i];
-    samples[i].gyr = s.gyr[i];
-    samples[i].acc = s.acc[i];
-    samples[i].mag = s.calibration.apply(s.mag[i]);
-  }
-  for (const bool offline : {false, true}) {
-    const auto est = offline ? estimateAttitudeOffline(samples) : estimateAttitude(samples);
-    double sq = 0, sqAcc = 0;
-    int n = 0;
+// Simulated walks (steps, 90 deg turns in 1.5 s with their centripetal acceleration, hand tilt)
+// at speeds the filter is not told: turning on the spot up to a brisk 7 km/h. The forward-speed
+// estimate was set up on seed 1 at 5 km/h; the other speeds and seeds are held out. VQF's approach
+// without it: 1.43 deg real-time tilt RMS at 5 km/h, 1.97 at 7 km/h.
+TEST(RobustAttitudeFilter, WalkTiltAtAnySpeedWithoutBeingToldIt) {
+  struct Case {
+    double kmh;
+    std::uint64_t seed;
+  };
+  for (const Case c : {Case{5.0, 1}, Case{0.0, 4}, Case{3.0, 5}, Case{7.0, 6}}) {
+    magcal::sim::WalkOptions w;
+    w.durationS = 200;
+    w.speedKmh = c.kmh;
+    w.seed = c.seed;
+    const magcal::sim::HeadingScenario s = magcal::sim::simulateWalk(w);
+    std::vector<ImuSample> samples(s.t.size());
     for (std::size_t i = 0; i < s.t.size(); ++i) {
-      if (s.t[i] < 30) continue;
-      const Tilt t = est[i].tilt();
-      const double er = t.rollRad * kDegPerRad - s.trueRollDeg[i];
-      const double ep = t.pitchRad * kDegPerRad - s.truePitchDeg[i];
-      sq += er * er + ep * ep;
-      const Tilt a = tiltFromAccelerometer(s.acc[i]);
-      const double ar = a.rollRad * kDegPerRad - s.trueRollDeg[i];
-      const double ap = a.pitchRad * kDegPerRad - s.truePitchDeg[i];
-      sqAcc += ar * ar + ap * ap;
-      ++n;
+      samples[i].t = s.t[i];
+      samples[i].gyr = s.gyr[i];
+      samples[i].acc = s.acc[i];
+      samples[i].mag = s.calibration.apply(s.mag[i]);
     }
-    const double tiltRms = std::sqrt(sq / (2.0 * n)), accRms = std::sqrt(sqAcc / (2.0 * n));
-    const double biasError = (est.back().gyroBias - w.noise.gyroBias).norm();
-    std::printf("walk %s: tilt RMS %.3f deg (accelerometer alone %.2f), bias error %.4f rad/s\n",
-                offline ? "offline" : "real-time", tiltRms, accRms, biasError);
-    EXPECT_GT(accRms, 3.0);            // the accelerometer alone is off by degrees here
-    EXPECT_LT(tiltRms, 0.4 * accRms);  // measured 0.35x real-time, 0.32x offline
-    EXPECT_LT(biasError, 0.02);        // the spurious bias stays below the 2 deg/s clip's scale
+    for (const bool offline : {false, true}) {
+      const auto est = offline ? estimateAttitudeOffline(samples) : estimateAttitude(samples);
+      double sq = 0, sqAcc = 0;
+      int n = 0;
+      for (std::size_t i = 0; i < s.t.size(); ++i) {
+        if (s.t[i] < 30) continue;
+        const Tilt t = est[i].tilt(), a = tiltFromAccelerometer(s.acc[i]);
+        const double er = t.rollRad * kDegPerRad - s.trueRollDeg[i];
+        const double ep = t.pitchRad * kDegPerRad - s.truePitchDeg[i];
+        const double ar = a.rollRad * kDegPerRad - s.trueRollDeg[i];
+        const double ap = a.pitchRad * kDegPerRad - s.truePitchDeg[i];
+        sq += er * er + ep * ep;
+        sqAcc += ar * ar + ap * ap;
+        ++n;
+      }
+      const double tiltRms = std::sqrt(sq / (2.0 * n)), accRms = std::sqrt(sqAcc / (2.0 * n));
+      const double biasError = (est.back().gyroBias - w.noise.gyroBias).norm();
+      std::printf(
+          "walk %.0f km/h seed %d %s: tilt RMS %.3f deg (accelerometer alone %.2f), speed %.2f "
+          "m/s, bias error %.4f rad/s\n",
+          c.kmh, int(c.seed), offline ? "offline" : "real-time", tiltRms, accRms,
+          est.back().forwardSpeed, biasError);
+      EXPECT_LT(tiltRms, offline ? 0.25 : 0.4) << c.kmh << " km/h";
+      EXPECT_NEAR(est.back().forwardSpeed, c.kmh / 3.6, 0.3) << c.kmh << " km/h";
+      EXPECT_LT(biasError, 0.006) << c.kmh << " km/h";  // the truth is 0.014 rad/s
+    }
   }
 }
