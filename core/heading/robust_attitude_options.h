@@ -1,5 +1,6 @@
 #pragma once
-// Parameters of the robust attitude filter. Every default is the published default of VQF (D.
+// Parameters of the robust attitude filter. Every default of VQF's own parameters is its published
+// default (D.
 // Laidig and T. Seel, "VQF: Highly accurate IMU orientation estimation with bias estimation and
 // magnetic disturbance rejection", Information Fusion 91, 2023, and its documentation). The paper
 // chose them once on its own data and evaluated them unchanged on BROAD's 39 trials; this project
