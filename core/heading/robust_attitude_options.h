@@ -1,12 +1,11 @@
 #pragma once
-// Parameters of the robust attitude filter. Every default of VQF's own parameters is its published
-// default (D.
-// Laidig and T. Seel, "VQF: Highly accurate IMU orientation estimation with bias estimation and
-// magnetic disturbance rejection", Information Fusion 91, 2023, and its documentation). The paper
-// chose them once on its own data and evaluated them unchanged on BROAD's 39 trials; this project
-// uses them unchanged as well, for every recording: none of them was chosen on a trial here.
+// Parameters of the robust attitude filter. VQF's own parameters keep its published defaults
+// (D. Laidig and T. Seel, "VQF: Highly accurate IMU orientation estimation with bias estimation
+// and magnetic disturbance rejection", Information Fusion 91, 2023, and its documentation). The
+// paper chose them once on its own data and evaluated them unchanged on BROAD's 39 trials; this
+// project uses them unchanged as well, for every recording: none was chosen on a trial here.
 // Two additions to VQF: twoSampleIntegration (attitude_steps.h) and forwardSpeedEstimation
-// (forward_speed_estimator.h).
+// (forward_speed_estimator.h, whose constants say where they come from).
 #include "core/heading/forward_speed_estimator.h"
 
 namespace magcal::heading {
