@@ -175,6 +175,44 @@ bool plausibleControl(std::uint8_t id, std::size_t length) {
     case mid::SetOutputConfiguration:
     case mid::OutputConfiguration:
       return length % 4 == 0 && length <= 128;
+    case mid::ReqConfiguration:
+    case mid::RestoreFactoryDef:
+    case mid::RestoreFactoryDefAck:
+    case mid::ReqFWRev:
+    case mid::ReqHardwareVersion:
+    case mid::ReqAvailableFilterProfiles:
+      return length == 0;
+    case mid::Configuration:
+      return length == 118;
+    case mid::FirmwareRev:
+      return length == 3 || length == 11;
+    case mid::HardwareVersion:
+      return length == 2;
+    case mid::SetSyncSettings:
+    case mid::SetSyncSettingsAck:
+      return length % 12 == 0 && length <= 12 * 8;
+    case mid::SetOptionFlags:
+      return length == 0 || length == 8;
+    case mid::SetOptionFlagsAck:
+      return length == 0 || length == 4;
+    case mid::AvailableFilterProfiles:
+      return length % 22 == 0 && length <= 22 * 8;
+    case mid::SetFilterProfile:
+    case mid::SetFilterProfileAck:
+    case mid::SetLocationID:
+    case mid::SetLocationIDAck:
+    case mid::SetStringOutputType:
+    case mid::SetStringOutputTypeAck:
+    case mid::SetErrorMode:
+    case mid::SetErrorModeAck:
+      return length == 0 || length == 2;
+    case mid::SetLatLonAlt:
+    case mid::SetLatLonAltAck:
+      return length == 0 || length == 12 || length == 24;
+    case mid::SetAlignmentRotation:
+      return length == 1 || length == 17;
+    case mid::SetAlignmentRotationAck:
+      return length == 0 || length == 16 || length == 17;
     default:
       return false;
   }

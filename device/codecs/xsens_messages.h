@@ -20,6 +20,21 @@ constexpr std::uint8_t WakeUp = 0x3E, WakeUpAck = 0x3F;
 constexpr std::uint8_t Reset = 0x40, ResetAck = 0x41;
 constexpr std::uint8_t Error = 0x42, Warning = 0x43;
 constexpr std::uint8_t SetOutputConfiguration = 0xC0, OutputConfiguration = 0xC1;
+// Requests a host sends while connecting (docs/device-layer.md lists the sources). A "Set" MID
+// with an empty payload is the matching request; the answer carries the value, MID + 1.
+constexpr std::uint8_t ReqConfiguration = 0x0C, Configuration = 0x0D;
+constexpr std::uint8_t RestoreFactoryDef = 0x0E, RestoreFactoryDefAck = 0x0F;
+constexpr std::uint8_t ReqFWRev = 0x12, FirmwareRev = 0x13;
+constexpr std::uint8_t ReqHardwareVersion = 0x1E, HardwareVersion = 0x1F;
+constexpr std::uint8_t SetSyncSettings = 0x2C, SetSyncSettingsAck = 0x2D;
+constexpr std::uint8_t SetOptionFlags = 0x48, SetOptionFlagsAck = 0x49;
+constexpr std::uint8_t ReqAvailableFilterProfiles = 0x62, AvailableFilterProfiles = 0x63;
+constexpr std::uint8_t SetFilterProfile = 0x64, SetFilterProfileAck = 0x65;
+constexpr std::uint8_t SetLatLonAlt = 0x6E, SetLatLonAltAck = 0x6F;
+constexpr std::uint8_t SetLocationID = 0x84, SetLocationIDAck = 0x85;
+constexpr std::uint8_t SetStringOutputType = 0x8E, SetStringOutputTypeAck = 0x8F;
+constexpr std::uint8_t SetErrorMode = 0xDA, SetErrorModeAck = 0xDB;
+constexpr std::uint8_t SetAlignmentRotation = 0xEC, SetAlignmentRotationAck = 0xED;
 }  // namespace mid
 
 namespace xdi {

@@ -12,6 +12,27 @@ bool FaultConfig::any() const {
          stallPerSecond > 0 || disconnectAfter > 0 || powerLossAtCommit;
 }
 
+namespace {
+
+/// "0x12+0x1E" -> {0x12, 0x1E}; each a byte, decimal or 0x-hex.
+std::vector<std::uint8_t> parseMids(const std::string& item, const std::string& text) {
+  std::vector<std::uint8_t> mids;
+  std::stringstream list(text);
+  std::string one;
+  while (std::getline(list, one, '+')) {
+    char* end = nullptr;
+    const long v = std::strtol(one.c_str(), &end, 0);
+    if (one.empty() || *end != '\0' || v < 0 || v > 255)
+      throw InputError("--faults", 0,
+                       "'" + item + "': '" + one + "' is not a message id (0..255, e.g. 0x12)");
+    mids.push_back(static_cast<std::uint8_t>(v));
+  }
+  if (mids.empty()) throw InputError("--faults", 0, "'" + item + "' lists no message id");
+  return mids;
+}
+
+}  // namespace
+
 FaultConfig parseFaults(const std::string& spec) {
   FaultConfig c;
   std::stringstream items(spec);
@@ -27,6 +48,10 @@ FaultConfig parseFaults(const std::string& spec) {
     if (eq == std::string::npos)
       throw InputError("--faults", 0, "'" + item + "' needs a value (e.g. " + key + "=0.001)");
     std::string text = item.substr(eq + 1);
+    if (key == "refuse") {
+      c.refusedXsensMids = parseMids(item, text);
+      continue;
+    }
     char* end = nullptr;
     double v = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || v < 0)
@@ -49,7 +74,7 @@ FaultConfig parseFaults(const std::string& spec) {
       throw InputError("--faults", 0,
                        "unknown fault '" + key +
                            "' (known: flip, drop, dup, garbage, stall, stall-seconds, disconnect, "
-                           "powerloss-commit)");
+                           "powerloss-commit, refuse)");
     if ((key == "flip" || key == "drop" || key == "dup") && v > 1)
       throw InputError("--faults", 0, "'" + item + "': a per-byte probability must be <= 1");
   }

@@ -2,7 +2,8 @@
 // Fault injection on what a simulated device sends: flipped bits, dropped and duplicated bytes,
 // bursts of garbage, stalls, a disconnect after some time, and a power loss in the middle of a
 // calibration commit. Parsed from `--faults flip=1e-4,drop=1e-4,dup=1e-4,garbage=0.5,stall=0.1,
-// disconnect=30,powerloss-commit` (rates per byte, events per second, times in seconds).
+// disconnect=30,powerloss-commit,refuse=0x12+0x1E` (rates per byte, events per second, times in
+// seconds; refuse lists Xsens MIDs the reference answers with Error 4, joined by '+').
 #include <cstdint>
 #include <random>
 #include <string>
@@ -19,7 +20,8 @@ struct FaultConfig {
   double stallSeconds = 0.5;
   double disconnectAfter = 0;  ///< s after start the port goes away (0 = never)
   bool powerLossAtCommit = false;
-  [[nodiscard]] bool any() const;
+  std::vector<std::uint8_t> refusedXsensMids;  ///< requests the reference does not implement
+  [[nodiscard]] bool any() const;  ///< any fault on the bytes sent (refusals are behaviour)
 };
 
 /// Throws magcal::InputError naming the bad item.

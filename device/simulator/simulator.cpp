@@ -62,7 +62,10 @@ Simulator::Simulator(SimulatorConfig config) : config_(std::move(config)) {
                                            config_.faults, a.seed, eventFor("ahrs"));
   }
   if (config_.reference) {
-    auto device = std::make_unique<SimulatedXsens>(*config_.reference);
+    XsensConfig x = *config_.reference;
+    x.refusedMids.insert(x.refusedMids.end(), config_.faults.refusedXsensMids.begin(),
+                         config_.faults.refusedXsensMids.end());
+    auto device = std::make_unique<SimulatedXsens>(x);
     device->setTruthSink(config_.referenceTruth);
     int port = config_.tcpPort ? config_.tcpPort + 1 : 0;
     reference_ = std::make_unique<DeviceRunner>(

@@ -1,6 +1,7 @@
 #include "device/stream/xsens_setup.h"
 
 #include <cstdio>
+#include <functional>
 
 #include "device/codecs/xsens.h"
 
@@ -14,12 +15,59 @@ std::vector<xsens::OutputConfig> referenceOutputs(std::uint16_t rateHz) {
           {StatusWord, 0xFFFF}};
 }
 
+namespace {
+
+using Exchange = std::function<std::optional<xsens::Message>(const std::vector<std::uint8_t>&,
+                                                             std::uint8_t, const char*, bool)>;
+
+std::string versionText(const std::vector<std::uint8_t>& p) {
+  std::string text;
+  for (std::size_t i = 0; i < 3 && i < p.size(); ++i) text += (i ? "." : "") + std::to_string(p[i]);
+  if (p.size() >= 11) {
+    const auto be32 = [&](std::size_t at) {
+      return (std::uint32_t{p[at]} << 24) | (std::uint32_t{p[at + 1]} << 16) |
+             (std::uint32_t{p[at + 2]} << 8) | p[at + 3];
+    };
+    text += " build " + std::to_string(be32(3)) + " rev " + std::to_string(be32(7));
+  }
+  return text;
+}
+
+/// Product code, firmware and hardware version: nice to show, not needed to stream.
+void readIdentity(const Exchange& exchange, XsensSetupResult& result) {
+  namespace mid = xsens::mid;
+  if (auto m = exchange(xsens::encodeMessage(mid::ReqProductCode), mid::ProductCode,
+                        "ReqProductCode", true)) {
+    result.productCode = m->productCode;
+    while (!result.productCode.empty() &&
+           (result.productCode.back() == ' ' || result.productCode.back() == '\0'))
+      result.productCode.pop_back();
+  }
+  if (auto m = exchange(xsens::encodeMessage(mid::ReqFWRev), mid::FirmwareRev, "ReqFWRev", true))
+    result.firmwareRevision = versionText(m->payload);
+  if (auto m = exchange(xsens::encodeMessage(mid::ReqHardwareVersion), mid::HardwareVersion,
+                        "ReqHardwareVersion", true);
+      m && m->payload.size() >= 2)
+    result.hardwareVersion = std::to_string(m->payload[0]) + "." + std::to_string(m->payload[1]);
+}
+
+/// After a failed step: back to measurement, so the device streams as it did before.
+XsensSetupResult& leaveConfig(const Exchange& exchange, XsensSetupResult& result) {
+  (void)exchange(xsens::encodeGoToMeasurement(), xsens::mid::GoToMeasurementAck,
+                 "GoToMeasurement (after the failure)", false);
+  return result;
+}
+
+}  // namespace
+
 XsensSetupResult configureXsens(StreamReader& stream,
                                 const std::vector<xsens::OutputConfig>& outputs, int timeoutMs) {
   XsensSetupResult result;
   // Sends a request and waits for its ack MID, or for an Error message.
-  auto exchange = [&](const std::vector<std::uint8_t>& frame, std::uint8_t ackMid,
-                      const char* step) -> std::optional<xsens::Message> {
+  // Optional steps report to `notes`, required ones to `problems`.
+  auto exchange = [&](const std::vector<std::uint8_t>& frame, std::uint8_t ackMid, const char* step,
+                      bool optional = false) -> std::optional<xsens::Message> {
+    auto& report = optional ? result.notes : result.problems;
     try {
       stream.send(frame, timeoutMs);
     } catch (const TransportError& e) {
@@ -33,19 +81,19 @@ XsensSetupResult configureXsens(StreamReader& stream,
         },
         timeoutMs);
     if (!m) {
-      result.problems.push_back(std::string(step) + ": no answer within " +
-                                std::to_string(timeoutMs) + " ms" +
-                                (stream.stats().state == StreamState::Vanished
-                                     ? " (device vanished: " + stream.stats().disconnectReason + ")"
-                                     : ""));
+      report.push_back(std::string(step) + ": no answer within " + std::to_string(timeoutMs) +
+                       " ms" +
+                       (stream.stats().state == StreamState::Vanished
+                            ? " (device vanished: " + stream.stats().disconnectReason + ")"
+                            : ""));
       return std::nullopt;
     }
     auto x = std::get<xsens::Message>(*m);
     if (x.mid == xsens::mid::Error) {
       char text[64];
       std::snprintf(text, sizeof text, "device Error %u: ", x.errorCode.value_or(0));
-      result.problems.push_back(std::string(step) + ": " + text +
-                                xsens::errorMeaning(x.errorCode.value_or(0)));
+      report.push_back(std::string(step) + ": " + text +
+                       xsens::errorMeaning(x.errorCode.value_or(0)));
       return std::nullopt;
     }
     return x;
@@ -55,10 +103,11 @@ XsensSetupResult configureXsens(StreamReader& stream,
   if (auto id = exchange(xsens::encodeReqDID(), xsens::mid::DeviceID, "ReqDID"))
     result.deviceId = id->deviceId.value_or(0);
   else
-    return result;
+    return leaveConfig(exchange, result);
+  readIdentity(exchange, result);
   auto ack = exchange(xsens::encodeSetOutputConfiguration(outputs), xsens::mid::OutputConfiguration,
                       "SetOutputConfiguration");
-  if (!ack) return result;
+  if (!ack) return leaveConfig(exchange, result);
   result.applied = ack->outputConfig;
   auto check = xsens::compareOutputConfiguration(outputs, ack->outputConfig);
   for (const auto& p : check.problems) result.problems.push_back("SetOutputConfiguration: " + p);

@@ -36,12 +36,15 @@ int runStream(const std::vector<std::string>& argv) {
     auto setup =
         device::configureXsens(*stream, device::referenceOutputs(static_cast<std::uint16_t>(rate)));
     for (const auto& p : setup.problems) std::cerr << "magcal stream: " << p << "\n";
+    for (const auto& n : setup.notes) std::cerr << "magcal stream: note: " << n << "\n";
     if (!setup.ok) {
       stream->stop();
       return kFailure;
     }
-    std::cerr << "configured Xsens device " << std::hex << setup.deviceId << std::dec << ": "
-              << setup.applied.size() << " outputs acknowledged as requested\n";
+    std::cerr << "configured Xsens device " << std::hex << setup.deviceId << std::dec
+              << (setup.productCode.empty() ? "" : " (" + setup.productCode + ")")
+              << (setup.firmwareRevision.empty() ? "" : ", firmware " + setup.firmwareRevision)
+              << ": " << setup.applied.size() << " outputs acknowledged as requested\n";
   }
   const auto t0 = std::chrono::steady_clock::now();
   while (!stopRequested()) {
