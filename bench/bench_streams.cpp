@@ -1,7 +1,10 @@
 // Soak of the whole device path: the simulated AHRS (mahrs) and Xsens reference at 1 kHz each,
 // through real pseudo-terminals, into two reader threads with their codecs. Reports lost frames
 // (sent minus decoded, counted from the first frame: readers attach before streaming starts) and
-// the host-side latency from "frame built in the simulator" to "chunk stamped by the reader".
+// the host-side latency from "frame built in the simulator" to "chunk stamped by the reader"
+// (reader latency) and to "sample decoded" (end-to-end, through the chunk ring and the decode
+// thread). Frames the simulator itself dropped (its outbox full because the host did not read)
+// are counted apart from frames lost after they were sent.
 // Default 5 s so `./magcal.sh bench` stays short; MAGCAL_SOAK_SECONDS=600 for the 10-minute soak.
 #include <benchmark/benchmark.h>
 
@@ -22,7 +25,7 @@ using namespace magcal;
 
 struct Track {
   std::vector<double> sentAt;  // host time each frame was built, by frame index
-  std::vector<double> latency;
+  std::vector<double> latency, decodeLatency;
   std::uint64_t received = 0, outOfOrder = 0;
   std::uint64_t lastCounter = 0, wraps = 0;
   bool first = true;
@@ -64,8 +67,10 @@ void BM_TwoStreams1kHzThroughPtys(benchmark::State& state) {
         track.lastCounter = c;
         std::uint64_t index = c + track.wraps * modulus;
         ++track.received;
-        if (index < track.sentAt.size() && track.sentAt[index] > 0)
+        if (index < track.sentAt.size() && track.sentAt[index] > 0) {
           track.latency.push_back(s.hostTime - track.sentAt[index]);
+          track.decodeLatency.push_back(device::hostNow() - track.sentAt[index]);
+        }
       };
     };
     device::StreamOptions ahrsOptions, refOptions;
@@ -86,6 +91,10 @@ void BM_TwoStreams1kHzThroughPtys(benchmark::State& state) {
     auto a = ahrsStream.stats(), r = refStream.stats();
     std::vector<double> all = ahrs.latency;
     all.insert(all.end(), ref.latency.begin(), ref.latency.end());
+    std::vector<double> decoded = ahrs.decodeLatency;
+    decoded.insert(decoded.end(), ref.decodeLatency.begin(), ref.decodeLatency.end());
+    const auto simDropped = simulator.ahrsRunner()->framesDroppedInOutbox() +
+                            simulator.referenceRunner()->framesDroppedInOutbox();
     state.counters["seconds"] = seconds;
     state.counters["ahrs_sent"] = static_cast<double>(ahrsSent);
     state.counters["ahrs_decoded"] = static_cast<double>(ahrs.received);
@@ -97,6 +106,10 @@ void BM_TwoStreams1kHzThroughPtys(benchmark::State& state) {
     state.counters["crc_errors"] = static_cast<double>(a.checksumErrors + r.checksumErrors);
     state.counters["latency_p50_us"] = percentile(all, 0.50) * 1e6;
     state.counters["latency_p99_us"] = percentile(all, 0.99) * 1e6;
+    state.counters["decoded_p99_us"] = percentile(decoded, 0.99) * 1e6;
+    state.counters["sim_outbox_dropped"] = static_cast<double>(simDropped);
+    state.counters["ring_high_water"] =
+        static_cast<double>(std::max(a.ringHighWater, r.ringHighWater));
     std::printf(
         "soak %.0f s: ahrs sent %zu decoded %llu, reference sent %zu decoded %llu, lost %lld, "
         "counter gaps %llu, checksum errors %llu, latency p50 %.1f us p99 %.1f us max %.1f us\n",
@@ -108,6 +121,17 @@ void BM_TwoStreams1kHzThroughPtys(benchmark::State& state) {
         static_cast<unsigned long long>(a.checksumErrors + r.checksumErrors),
         percentile(all, 0.5) * 1e6, percentile(all, 0.99) * 1e6,
         all.empty() ? 0.0 : *std::max_element(all.begin(), all.end()) * 1e6);
+    std::printf(
+        "  of the lost: %llu dropped by the simulator's outbox (host not reading), %lld after "
+        "sending; decoded latency p50 %.1f us p99 %.1f us max %.1f us; ring high water %llu "
+        "bytes; reader priority %s, simulator priority %s\n",
+        static_cast<unsigned long long>(simDropped),
+        static_cast<long long>(ahrsSent - ahrs.received) +
+            static_cast<long long>(refSent - ref.received) - static_cast<long long>(simDropped),
+        percentile(decoded, 0.5) * 1e6, percentile(decoded, 0.99) * 1e6,
+        decoded.empty() ? 0.0 : *std::max_element(decoded.begin(), decoded.end()) * 1e6,
+        static_cast<unsigned long long>(std::max(a.ringHighWater, r.ringHighWater)),
+        a.readerPriority.c_str(), simulator.ahrsRunner()->priority().c_str());
     state.counters["latency_max_us"] =
         all.empty() ? 0 : *std::max_element(all.begin(), all.end()) * 1e6;
   }

@@ -4,6 +4,9 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "app/magcal/arguments.h"
@@ -59,14 +62,31 @@ int run(const std::vector<std::string>& args) {
       throw magcal::cli::UsageError("--tcp must be a port number in 0..65534");
   }
   std::unique_ptr<magcal::device::SampleCsvWriter> ahrsTruth, referenceTruth;
+  // The truth writers run on the device threads: a failed write (full disk) must not throw
+  // there; the first failure is kept and ends the run with status 1.
+  std::mutex truthMutex;
+  std::optional<std::string> truthFailure;
+  auto writeTruth = [&](magcal::device::SampleCsvWriter& writer, const magcal::Sample& s) {
+    std::lock_guard<std::mutex> lock(truthMutex);
+    if (truthFailure) return;
+    try {
+      writer.write(s);
+    } catch (const std::exception& e) {
+      truthFailure = e.what();
+    }
+  };
   if (auto path = a.value("--truth-ahrs")) {
     ahrsTruth = std::make_unique<magcal::device::SampleCsvWriter>(*path);
-    config.ahrsTruth = [&](const magcal::Sample& s) { ahrsTruth->write(s); };
+    config.ahrsTruth = [&](const magcal::Sample& s) { writeTruth(*ahrsTruth, s); };
   }
   if (auto path = a.value("--truth-reference")) {
     referenceTruth = std::make_unique<magcal::device::SampleCsvWriter>(*path);
-    config.referenceTruth = [&](const magcal::Sample& s) { referenceTruth->write(s); };
+    config.referenceTruth = [&](const magcal::Sample& s) { writeTruth(*referenceTruth, s); };
   }
+  auto truthFailed = [&] {
+    std::lock_guard<std::mutex> lock(truthMutex);
+    return truthFailure;
+  };
   config.onEvent = [](const std::string& device, const std::string& event) {
     std::printf("{\"event\":\"%s\",\"device\":\"%s\"}\n", event.c_str(), device.c_str());
     std::fflush(stdout);
@@ -81,13 +101,14 @@ int run(const std::vector<std::string>& args) {
   std::fflush(stdout);
   simulator.start();
   auto t0 = std::chrono::steady_clock::now();
-  while (!stopRequested && simulator.running()) {
+  while (!stopRequested && simulator.running() && !truthFailed()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (duration > 0 &&
         std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(duration))
       break;
   }
   simulator.stop();
+  if (auto failure = truthFailed()) throw std::runtime_error(*failure);
   if (ahrsTruth) ahrsTruth->close();
   if (referenceTruth) referenceTruth->close();
   return 0;

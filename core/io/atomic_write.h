@@ -9,8 +9,14 @@ namespace magcal::io {
 
 /// Calls write(stream) on a temporary file in the target's folder, then renames it to `path`.
 /// If write throws or the stream fails, the temporary file is removed and the error propagates
-/// (std::runtime_error naming the path for I/O failures).
+/// (std::runtime_error naming the path and the reason, e.g. ENOSPC, for I/O failures).
+/// A special file (isSpecialFile) is written directly instead.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+/// True when `path` exists and is not a regular file (a device such as /dev/stdout or /dev/full,
+/// a FIFO): such a target is written in place, never replaced by a rename (as root that would
+/// put a plain file where the device node was).
+[[nodiscard]] bool isSpecialFile(const std::string& path);
 
 }  // namespace magcal::io

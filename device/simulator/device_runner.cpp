@@ -1,5 +1,7 @@
 #include "device/simulator/device_runner.h"
 
+#include "device/stream/thread_priority.h"
+
 #include <chrono>
 
 namespace magcal::sim {
@@ -38,10 +40,12 @@ void DeviceRunner::send(std::vector<std::uint8_t>& bytes) {
     outbox_.clear();
     return;
   }
-  if (outbox_.size() + bytes.size() <= kOutboxLimit)
+  if (outbox_.size() + bytes.size() <= kOutboxLimit) {
     outbox_.insert(outbox_.end(), bytes.begin(), bytes.end());
-  else
+  } else {
     dropped_ += bytes.size();
+    ++framesDropped_;  // the host did not read for longer than the outbox holds
+  }
   try {
     while (!outbox_.empty()) {
       std::size_t n = c->writeSome(outbox_.data(), outbox_.size());
@@ -84,6 +88,9 @@ void DeviceRunner::serviceUntil(Clock::time_point due, double t) {
 }
 
 void DeviceRunner::run() {
+  // A simulated device stands in for a microcontroller with a CPU of its own: it must not be the
+  // side that starves under a parallel build, or the soak would measure the simulator.
+  priority_ = device::raiseThreadPriority();
   const double period = 1.0 / device_->rateHz();
   const auto start = Clock::now();
   const auto& fc = faults_.config();

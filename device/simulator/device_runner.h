@@ -32,6 +32,11 @@ class DeviceRunner {
   [[nodiscard]] SimulatedDevice& device() { return *device_; }
   [[nodiscard]] std::uint64_t samplesSent() const { return sent_; }
   [[nodiscard]] std::uint64_t bytesDropped() const { return dropped_; }
+  /// Whole frames dropped because the outbox was full while a host was attached: frames the
+  /// simulator lost, as opposed to frames the host lost after they were sent.
+  [[nodiscard]] std::uint64_t framesDroppedInOutbox() const { return framesDropped_; }
+  /// The runner thread's scheduling, e.g. "SCHED_RR 10" (thread_priority.h); read after stop().
+  [[nodiscard]] std::string priority() const { return priority_; }
 
  private:
   void run();
@@ -44,7 +49,8 @@ class DeviceRunner {
   std::string address_;
   std::thread thread_;
   std::atomic<bool> running_{false}, stop_{false};
-  std::atomic<std::uint64_t> sent_{0}, dropped_{0};
+  std::atomic<std::uint64_t> sent_{0}, dropped_{0}, framesDropped_{0};
+  std::string priority_;  // written once by the thread before it sends anything
   static constexpr std::size_t kOutboxLimit = 1 << 16;  // ~1 s of 1 kHz mahrs frames
   std::vector<std::uint8_t> outbox_;
 };

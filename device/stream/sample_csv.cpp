@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/io/atomic_write.h"
 #include "device/transport/transport.h"
 
 namespace magcal::device {
@@ -94,6 +95,8 @@ std::string csvRow(const Sample& s, const CsvColumns& c) {
 }
 
 SampleCsvWriter::SampleCsvWriter(std::string path) : path_(std::move(path)), tmp_(path_ + ".part") {
+  inPlace_ = io::isSpecialFile(path_);  // e.g. /dev/stdout: written directly, never renamed over
+  if (inPlace_) tmp_ = path_;
   file_ = std::fopen(tmp_.c_str(), "w");
   if (!file_) throw TransportError(tmp_ + ": cannot create: " + std::strerror(errno));
 }
@@ -101,31 +104,51 @@ SampleCsvWriter::SampleCsvWriter(std::string path) : path_(std::move(path)), tmp
 SampleCsvWriter::~SampleCsvWriter() {
   if (file_) {
     std::fclose(file_);
-    ::unlink(tmp_.c_str());
+    if (!inPlace_) ::unlink(tmp_.c_str());
   }
 }
 
 void SampleCsvWriter::write(const Sample& s) {
+  if (!file_) throw TransportError(path_ + ": the CSV file is already closed");
+  std::string text;
   if (!haveColumns_) {
     columns_ = CsvColumns::of(s);
     haveColumns_ = true;
-    std::fprintf(file_, "%s\n", columns_.header().c_str());
+    text = columns_.header() + "\n";
   }
-  std::string row = csvRow(s, columns_);
-  std::fwrite(row.data(), 1, row.size(), file_);
-  std::fputc('\n', file_);
+  text += csvRow(s, columns_);
+  text += '\n';
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail("write");
   ++rows_;
+}
+
+void SampleCsvWriter::fail(const char* step) {
+  const int e = errno;  // before fclose/unlink can change it
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!inPlace_) ::unlink(tmp_.c_str());
+  throw TransportError(path_ + ": cannot " + step + " the CSV file: " + std::strerror(e) +
+                       (inPlace_ ? "" : " (nothing written under that name)"));
 }
 
 void SampleCsvWriter::close() {
   if (!file_) return;
-  if (!haveColumns_) std::fprintf(file_, "t\n");
-  bool ok = std::fflush(file_) == 0 && ::fsync(fileno(file_)) == 0;
-  ok = std::fclose(file_) == 0 && ok;
-  file_ = nullptr;
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (!haveColumns_ && std::fputs("t\n", file_) == EOF) fail("write");
+  if (std::fflush(file_) != 0) fail("write");
+  if (!inPlace_ && ::fsync(fileno(file_)) != 0) fail("write");
+  if (std::fclose(file_) != 0) {
+    file_ = nullptr;
+    const int e = errno;
+    if (inPlace_) throw TransportError(path_ + ": cannot write the CSV file: " + std::strerror(e));
     ::unlink(tmp_.c_str());
-    throw TransportError(path_ + ": cannot write the CSV file: " + std::strerror(errno));
+    throw TransportError(path_ + ": cannot write the CSV file: " + std::strerror(e));
+  }
+  file_ = nullptr;
+  if (inPlace_) return;
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp_.c_str());
+    throw TransportError(path_ + ": cannot rename " + tmp_ + " into place: " + std::strerror(e));
   }
 }
 

@@ -26,15 +26,19 @@ class SampleCsvWriter {
   /// Throws TransportError if `path`'s temporary file cannot be created.
   explicit SampleCsvWriter(std::string path);
   ~SampleCsvWriter();  ///< without close(), the temporary file is removed
+  /// Throws TransportError naming the file and the reason (ENOSPC, EIO, EFBIG) when the write
+  /// fails; the temporary file is removed then.
   void write(const Sample& s);
   /// Flushes and renames into place; a file with only a header if nothing was written.
   void close();
   [[nodiscard]] std::size_t rows() const { return rows_; }
 
  private:
+  [[noreturn]] void fail(const char* step);  ///< removes the temporary file, throws with errno
   std::string path_, tmp_;
   std::FILE* file_ = nullptr;
   bool haveColumns_ = false;
+  bool inPlace_ = false;  ///< a device or FIFO (/dev/stdout): no temporary file, no rename
   CsvColumns columns_;
   std::size_t rows_ = 0;
 };

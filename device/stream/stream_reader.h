@@ -1,8 +1,10 @@
 #pragma once
-// One reader thread per port: reads chunks from a transport, stamps each with the monotonic host
-// time, optionally records it raw, feeds the codec and queues the decoded samples and messages.
-// A vanished device stops the thread with the reason kept in the statistics; everything decoded
-// before stays in the queue.
+// Two threads per port. The reader only reads: large reads straight into a lock-free chunk ring,
+// each chunk stamped with the monotonic host time, at a raised priority where allowed; it never
+// waits on decoding, recording, the disk or a consumer. The decode thread takes chunks from the
+// ring, records them raw (the recorder itself writes on its own thread), feeds the codec and
+// queues the decoded samples and messages. A vanished device stops both with the reason kept in
+// the statistics; everything read before is decoded and stays in the queue.
 #include <atomic>
 #include <condition_variable>
 #include <functional>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "device/codecs/decoder.h"
+#include "device/stream/chunk_ring.h"
 #include "device/stream/sample_queue.h"
 #include "device/stream/stream_stats.h"
 #include "device/transport/transport.h"
@@ -26,8 +29,13 @@ struct StreamOptions {
   int pollMs = 50;                ///< longest a read blocks, bounds stop() and disconnect latency
   Recorder* recorder = nullptr;   ///< raw bytes go here too when set
   std::uint8_t recorderPort = 0;  ///< index of this port in the recording
-  /// Called on the reader thread for every sample, before it is queued (keep it short).
+  /// Called on the decode thread for every sample, before it is queued (keep it short).
   std::function<void(const Sample&)> onSample;
+  /// Between reading and decoding: 8 MiB is ~100 s of the 2 x 1 kHz rig's bytes (~80 kB/s per
+  /// port), far longer than the worst decode stall seen under a parallel build (seconds).
+  std::size_t ringBytes = 8u << 20;
+  std::size_t ringChunks = 1u << 16;  ///< ~65 s of one-frame chunks at 1 kHz
+  bool raisePriority = true;          ///< for live transports only (see Transport::live)
 };
 
 class StreamReader {
@@ -58,15 +66,30 @@ class StreamReader {
   [[nodiscard]] Transport& transport() { return *transport_; }
 
  private:
-  void run();
+  void readLoop();
+  void decodeLoop();
+  void decodeChunk(const ChunkRing::Chunk& chunk);
+  void finishAfterDisconnect();
+  void copyDecoderStats();  ///< caller holds mutex_
   void updateRate(double now);
 
   std::unique_ptr<Transport> transport_;
   std::unique_ptr<codec::Decoder> decoder_;
   StreamOptions options_;
   SampleQueue samples_;
-  std::thread thread_;
+  ChunkRing ring_;
+  std::thread reader_, decodeThread_;
   std::atomic<bool> running_{false}, stopRequested_{false};
+  std::atomic<bool> readerDone_{false};
+  // Reader -> decoder hand-over: the reader only notifies when the decoder said it sleeps.
+  std::mutex wakeMutex_;
+  std::condition_variable wake_;
+  std::atomic<bool> decoderSleeping_{false}, readerWaitingForRoom_{false};
+  // Written by the reader only (atomics, so stats() never waits on it).
+  std::atomic<std::uint64_t> bytes_{0}, chunks_{0}, ringFullWaits_{0}, ringHighWater_{0};
+  std::atomic<double> firstDataTime_{0.0}, lastDataTime_{0.0};
+  std::string disconnectReason_;  ///< set by the reader before readerDone_
+  double vanishedAt_ = 0.0;
 
   mutable std::mutex mutex_;  // guards stats_, messages_
   std::condition_variable messageReady_;

@@ -28,6 +28,10 @@ struct StreamStats {
   double lastDataTime = 0.0;        ///< host time (s) of the latest chunk
   double vanishedAt = 0.0;          ///< host time the disconnect was seen
   std::string disconnectReason;     ///< why the device vanished (names the port)
+  std::uint64_t ringHighWater = 0;  ///< most bytes ever waiting between reading and decoding
+  std::uint64_t ringFullWaits = 0;  ///< times the reader found the ring full and waited
+  std::string readerPriority;       ///< e.g. "SCHED_RR 10", "nice -10", "normal (EPERM)"
+  std::string recordingFailure;     ///< set when the attached recorder stopped on a write error
 };
 
 /// One line for logs and the CLI, e.g. "/dev/pts/5 mahrs: 1000 samples, 100.0 Hz, 0 checksum ...".

@@ -25,6 +25,7 @@ class ReplayTransport : public Transport {
   /// Replays are read-only; writes are accepted and dropped (a codec may try to configure).
   void write(const std::uint8_t*, std::size_t, int) override {}
   void close() override { closed_ = true; }
+  [[nodiscard]] bool live() const override { return false; }
   [[nodiscard]] const RecordingReader& reader() const { return reader_; }
 
  private:

@@ -39,6 +39,10 @@ class Transport {
   /// Releases the port. Safe to call twice; a concurrent read() returns or throws soon after.
   virtual void close() = 0;
 
+  /// True for a device that sends whether or not we read (its reader gets a raised priority);
+  /// false for sources that wait for the reader, like a replayed recording.
+  [[nodiscard]] virtual bool live() const { return true; }
+
   void write(const std::string& text, int timeoutMs) {
     write(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), timeoutMs);
   }

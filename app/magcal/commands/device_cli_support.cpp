@@ -1,8 +1,13 @@
 #include "app/magcal/commands/device_cli_support.h"
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <stdexcept>
+
+#include <unistd.h>
 
 #include "device/transport/open_transport.h"
 
@@ -55,7 +60,25 @@ SampleOutput::SampleOutput(const std::optional<std::string>& path) {
   if (path) csv_ = std::make_unique<device::SampleCsvWriter>(*path);
 }
 
+namespace {
+
+/// Writes `text` to standard output with write(2), so a failure's errno is the real reason.
+void writeStdout(const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(1, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw std::runtime_error("standard output: cannot write the CSV: " +
+                               std::string(std::strerror(n < 0 ? errno : EIO)));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
 void SampleOutput::write(const std::vector<Sample>& samples) {
+  std::string text;
   for (const auto& s : samples) {
     if (csv_) {
       csv_->write(s);
@@ -63,15 +86,15 @@ void SampleOutput::write(const std::vector<Sample>& samples) {
     }
     if (!stdoutColumns_) {
       stdoutColumns_ = device::CsvColumns::of(s);
-      std::cout << stdoutColumns_->header() << "\n";
+      text += stdoutColumns_->header() + "\n";
     }
-    std::cout << device::csvRow(s, *stdoutColumns_) << "\n";
+    text += device::csvRow(s, *stdoutColumns_) + "\n";
   }
+  if (!text.empty()) writeStdout(text);
 }
 
 void SampleOutput::close() {
   if (csv_) csv_->close();
-  std::cout.flush();
 }
 
 }  // namespace magcal::cli

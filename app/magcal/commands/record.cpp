@@ -61,6 +61,7 @@ int runRecord(const std::vector<std::string>& argv) {
   while (!stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     for (auto& s : streams) (void)s->samples().takeAll();  // decoded only for the statistics
+    if (recorder.failure()) break;
     bool anyRunning = false;
     for (auto& s : streams) anyRunning = anyRunning || s->running();
     if (!anyRunning) break;
@@ -75,6 +76,11 @@ int runRecord(const std::vector<std::string>& argv) {
     vanished = vanished || st.state == device::StreamState::Vanished;
     std::cerr << statisticsReport(st);
   }
+  recorder.flush();
+  if (auto failure = recorder.failure()) {
+    std::cerr << "magcal record: " << *failure << "\n";
+    return kFailure;
+  }
   std::cerr << "wrote " << recorder.bytesWritten() << " bytes to " << *output << "\n";
   return vanished ? kFailure : kOk;
 }
@@ -85,9 +91,10 @@ MAGCAL_REGISTER_COMMAND(Command{
     "record", "record the raw bytes of one or two ports with host timestamps (crash-safe)",
     "usage: magcal record --port PORT [--protocol P] [--port2 PORT --protocol2 P] [--baud N]\n"
     "                     [--duration S] -o SESSION\n\n"
-    "Every chunk is appended with its monotonic host time as it arrives (flushed to the kernel at\n"
-    "once, synced each second), so a killed recorder leaves a readable file. SESSION must not "
-    "exist.\n"
+    "Every chunk is appended with its monotonic host time as it arrives (written to the kernel\n"
+    "within milliseconds by a writer thread, synced each second), so a killed recorder leaves a\n"
+    "readable file. SESSION must not exist. A write that fails (full disk, I/O error) stops the\n"
+    "recording with exit status 1; the file keeps every complete record written before.\n"
     "Protocols are optional: given, the streams are also decoded for the statistics and replay\n"
     "knows them. Play back with 'magcal replay'.",
     runRecord});
