@@ -160,6 +160,12 @@ void DeviceSession::startRecording(const QString& path) {
   for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) attachRecorder(role);
 }
 
+QString DeviceSession::recordingFailure() const {
+  if (!recorder_) return {};
+  auto failure = recorder_->failure();
+  return failure ? QString::fromStdString(*failure) : QString();
+}
+
 void DeviceSession::stopRecording() {
   for (auto& l : links_)
     if (l) l->setRecorder(nullptr, 0);

@@ -49,6 +49,9 @@ class DeviceSession : public QObject {
   void stopRecording();
   [[nodiscard]] bool recording() const { return recorder_ != nullptr; }
   [[nodiscard]] QString recordingPath() const { return recordingPath_; }
+  /// Set once a recording write failed (full disk, I/O error): the message names the file and
+  /// the reason; the file keeps every complete record before it. Empty while all is well.
+  [[nodiscard]] QString recordingFailure() const;
   /// Closes the live links and plays a recording into them instead (speed 1 real time, k faster,
   /// 0 as fast as possible); throws magcal::InputError naming the file when it is not one.
   void startReplay(const QString& path, double speed);

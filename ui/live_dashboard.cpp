@@ -1,5 +1,6 @@
 #include "ui/live_dashboard.h"
 
+#include <QAbstractButton>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDir>
@@ -295,7 +296,31 @@ void LiveDashboard::startReplay(const QString& path, double speed) {
 
 QString LiveDashboard::recordStatusText() const { return recordStatus_->text(); }
 
+void LiveDashboard::recordingFailed(const QString& message) {
+  stopRecording();  // the file keeps what was written; the dashboard keeps what it shows
+  recordedSummary_ =
+      tr("<b style='color:#d62728'>Recording stopped</b>: %1").arg(message.toHtmlEscaped()) +
+      (recordedSummary_.isEmpty() ? QString() : QStringLiteral("<br>") + recordedSummary_);
+  refreshRecordStatus();
+  // Not modal: streaming and the 3-D view go on while the message is up.
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Recording stopped"), message,
+                              QMessageBox::Close, this);
+  auto* elsewhere = box->addButton(tr("Record to another file..."), QMessageBox::AcceptRole);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  connect(box, &QMessageBox::buttonClicked, this, [this, elsewhere](QAbstractButton* b) {
+    if (b == elsewhere) recordClicked();
+  });
+  box->open();
+}
+
 void LiveDashboard::refreshRecordStatus() {
+  if (session_ && session_->recording()) {
+    const QString failure = session_->recordingFailure();
+    if (!failure.isEmpty()) {
+      recordingFailed(failure);
+      return;
+    }
+  }
   const bool recording = session_ && session_->recording();
   record_->setEnabled(session_ != nullptr);
   replay_->setEnabled(session_ != nullptr && !recording);

@@ -67,6 +67,8 @@ class LiveDashboard : public QWidget {
  private:
   void refreshStatistics();
   void refreshRecordStatus();
+  /// A recording write failed: stop, keep everything shown, say why, offer another file.
+  void recordingFailed(const QString& message);
   void recordClicked();
   void replayClicked();
   PointCloudView* view_;
