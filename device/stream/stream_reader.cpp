@@ -155,6 +155,9 @@ void StreamReader::decodeChunk(const ChunkRing::Chunk& chunk) {
 }
 
 void StreamReader::decodeLoop() {
+  // Decoding late loses nothing (the ring holds minutes), but a starved decoder delays every
+  // sample; just below the reader, so reading still always comes first.
+  if (options_.raisePriority && transport_->live()) raiseThreadPriority(kDecoderPriority);
   for (;;) {
     ChunkRing::Chunk chunk;
     if (ring_.front(chunk)) {

@@ -35,7 +35,8 @@ struct StreamOptions {
   /// port), far longer than the worst decode stall seen under a parallel build (seconds).
   std::size_t ringBytes = 8u << 20;
   std::size_t ringChunks = 1u << 16;  ///< ~65 s of one-frame chunks at 1 kHz
-  bool raisePriority = true;          ///< for live transports only (see Transport::live)
+  /// Reader and decode threads at raised priority (thread_priority.h), live transports only.
+  bool raisePriority = true;
 };
 
 class StreamReader {
