@@ -4,9 +4,12 @@
 // the file and the reason, leave nothing half-written under the name (nor temporary files), and
 // a recording must keep every complete record written before and replay to there.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 
 #include <filesystem>
 
@@ -214,5 +217,42 @@ TEST(CliFullDisk, StreamAndReplayOutputsFailCleanly) {
   EXPECT_TRUE(contains(r.err, (out / "r.csv").string())) << r.err;
   EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
   EXPECT_TRUE(filesIn(out).empty()) << "left behind: " << filesIn(out).front();
+  fs::remove_all(dir);
+}
+
+// The same on a file system that is really full (ENOSPC): a 64 KiB tmpfs. Needs the right to
+// mount (root in a container that allows it); skipped elsewhere, RLIMIT_FSIZE above covers it.
+TEST(CliFullDisk, RecordOnAFullTmpfsStopsWithNoSpaceLeft) {
+  const fs::path dir = freshDir("magcal_full_tmpfs");
+  const fs::path small = dir / "small";
+  fs::create_directories(small);
+  if (::mount("tmpfs", small.c_str(), "tmpfs", 0, "size=64k") != 0) {
+    const std::string why = std::strerror(errno);
+    fs::remove_all(dir);
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << why;
+  }
+  e2e::Sim sim({"--ahrs", "mahrs", "--reference", "xsens", "--rate", "500"});
+  const std::string session = (small / "session.rec").string();
+  Limited r;
+  if (sim.info.is_object())
+    r = runLimited({"record", "--port", sim.info["ahrs"].get<std::string>(), "--protocol", "mahrs",
+                    "--port2", sim.info["reference"].get<std::string>(), "--protocol2", "xsens",
+                    "--duration", "20", "-o", session},
+                   RLIM_INFINITY, dir);
+  sim.stop();
+  std::size_t records = 0;
+  const bool whole = endsOnARecord(session, records);
+  std::string log;
+  const int replay = e2e::run(
+      e2e::bin("magcal") + " replay " + session + " --fast --output " + (dir / "r.csv").string(),
+      &log);
+  ::umount(small.c_str());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, session)) << r.err;
+  EXPECT_TRUE(contains(r.err, "No space left on device")) << r.err;
+  EXPECT_TRUE(whole);
+  EXPECT_GT(records, 20u);
+  EXPECT_EQ(replay, 0) << log;
+  EXPECT_TRUE(contains(log, "counter gaps 0")) << log;
   fs::remove_all(dir);
 }
