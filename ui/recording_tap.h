@@ -25,6 +25,7 @@ class RecordingTap : public device::Transport {
     inner_->write(data, size, timeoutMs);
   }
   void close() override { inner_->close(); }
+  [[nodiscard]] bool live() const override { return inner_->live(); }
 
  private:
   std::shared_ptr<device::Recorder> recorder(std::uint8_t& port) const;

@@ -24,7 +24,8 @@ const char* kUsage =
     "{\"ahrs\":\"/dev/pts/N\",\"reference\":\"/dev/pts/M\",...} on one line, then streams.\n"
     "Scenarios: tumble, limited-tilt, walk, turntable, static-soft-iron.\n"
     "Faults: flip=P,drop=P,dup=P (per byte), garbage=R,stall=R (per second), stall-seconds=S,\n"
-    "        disconnect=S (after S seconds), powerloss-commit (power cut mid calibration commit).\n"
+    "        disconnect=S (after S seconds), powerloss-commit (power cut mid calibration commit),\n"
+    "        refuse=MID[+MID..] (the reference answers these Xsens requests with Error 4).\n"
     "--flash keeps written calibrations across restarts; --truth-* write every sample as sent.";
 
 volatile std::sig_atomic_t stopRequested = 0;
