@@ -10,10 +10,12 @@ StreamReader::StreamReader(std::unique_ptr<Transport> transport,
     : transport_(std::move(transport)),
       decoder_(std::move(decoder)),
       options_(std::move(options)),
-      samples_(options_.queueCapacity) {
+      samples_(options_.queueCapacity),
+      preConnect_(options_.preConnect) {
   stats_.port = transport_->name();
   stats_.protocol = std::string(decoder_->protocol());
   decoder_->setSampleHandler([this](const Sample& s) {
+    preConnect_.observe(s, decoder_->stats().lostFrames, decoder_->stats().counterGaps);
     if (options_.onSample) options_.onSample(s);
     samples_.push(s);
   });
@@ -73,8 +75,9 @@ void StreamReader::run() {
     stats_.resyncs = d.resyncs;
     stats_.skippedBytes = d.skippedBytes;
     stats_.malformed = d.malformed;
-    stats_.counterGaps = d.counterGaps;
-    stats_.lostFrames = d.lostFrames;
+    stats_.counterGaps = d.counterGaps - preConnect_.excludedGaps();
+    stats_.lostFrames = d.lostFrames - preConnect_.excludedFrames();
+    stats_.preConnectFrames = preConnect_.excludedFrames();
     stats_.queueOverflow = samples_.overflowed();
   };
   while (!stopRequested_) {

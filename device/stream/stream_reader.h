@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "device/codecs/decoder.h"
+#include "device/stream/pre_connect_gaps.h"
 #include "device/stream/sample_queue.h"
 #include "device/stream/stream_stats.h"
 #include "device/transport/transport.h"
@@ -28,6 +29,8 @@ struct StreamOptions {
   std::uint8_t recorderPort = 0;  ///< index of this port in the recording
   /// Called on the reader thread for every sample, before it is queued (keep it short).
   std::function<void(const Sample&)> onSample;
+  /// Counter gaps in the backlog a device sent before the port was opened are not lost frames.
+  PreConnectGapOptions preConnect;
 };
 
 class StreamReader {
@@ -71,6 +74,7 @@ class StreamReader {
   mutable std::mutex mutex_;  // guards stats_, messages_
   std::condition_variable messageReady_;
   StreamStats stats_;
+  PreConnectGapFilter preConnect_;  ///< used on the reader thread only
   std::vector<codec::Message> messages_;
   double rateWindowStart_ = 0.0;
   std::uint64_t rateWindowSamples_ = 0;

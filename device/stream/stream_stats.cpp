@@ -32,6 +32,9 @@ std::string summary(const StreamStats& s) {
                 static_cast<unsigned long long>(s.counterGaps),
                 static_cast<unsigned long long>(s.lostFrames));
   std::string out = text;
+  if (s.preConnectFrames > 0)
+    out += ", " + std::to_string(s.preConnectFrames) +
+           " counter values skipped before connecting (not lost)";
   if (s.state == StreamState::Vanished) out += "; device vanished: " + s.disconnectReason;
   return out;
 }

@@ -21,7 +21,10 @@ struct StreamStats {
   std::uint64_t skippedBytes = 0;
   std::uint64_t malformed = 0;
   std::uint64_t counterGaps = 0;
-  std::uint64_t lostFrames = 0;     ///< missing device counter values over all gaps
+  std::uint64_t lostFrames = 0;  ///< missing device counter values over all gaps
+  /// Counter values skipped between the backlog a device had buffered before the port was opened
+  /// and its first fresh frame: sent before anybody listened, so not in lostFrames.
+  std::uint64_t preConnectFrames = 0;
   std::uint64_t queueOverflow = 0;  ///< samples dropped because no consumer drained the queue
   double rateHz = 0.0;              ///< samples per second over the last ~second
   double firstDataTime = 0.0;       ///< host time (s) of the first chunk, 0 if none yet

@@ -32,7 +32,9 @@ int runReplay(const std::vector<std::string>& argv) {
         path, 0,
         "port " + std::to_string(index) + " was recorded without a protocol; give --protocol");
   installStopHandlers();
-  device::StreamReader stream(std::move(transport), codec::makeDecoder(protocol));
+  device::StreamOptions options;
+  options.preConnect.windowS = 0;  // a recording's gaps all count; fast replays squeeze host time
+  device::StreamReader stream(std::move(transport), codec::makeDecoder(protocol), options);
   SampleOutput out(output);
   stream.start();
   while (!stopRequested() && stream.running()) out.write(stream.samples().waitAndTake(100));
