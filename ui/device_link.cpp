@@ -95,13 +95,20 @@ device::WriteResult DeviceLink::writeCalibration(const Calibration& calibration,
   return r;
 }
 
-std::optional<Calibration> DeviceLink::readCalibration(std::string& why) {
+std::optional<Calibration> DeviceLink::readCalibration(std::string& why, bool* holdsNone) {
+  if (holdsNone) *holdsNone = false;
   if (choice_.protocol != QLatin1String("mahrs")) {
     why = "protocol " + choice_.protocol.toStdString() + " cannot read a calibration back";
     return std::nullopt;
   }
-  auto image = device::readActiveMahrs(*reader_, 1500, why);
-  if (!image) return std::nullopt;
+  constexpr std::uint32_t kNoAnswer = 0xffffffffu;
+  std::uint32_t generation = kNoAnswer;
+  auto image = device::readActiveMahrs(*reader_, 1500, why, &generation);
+  if (!image) {
+    // The status answer came and no image followed it: generation 0 is the factory state.
+    if (holdsNone) *holdsNone = generation == 0;
+    return std::nullopt;
+  }
   Calibration c;
   c.hardIron = image->hardIron;
   c.softIron = image->softIron;
@@ -117,12 +124,14 @@ std::string DeviceLink::identity() const {
 namespace {
 std::unique_ptr<DeviceLink> startLink(const DeviceChoice& choice,
                                       std::unique_ptr<device::Transport> transport,
-                                      std::shared_ptr<SimulatedRig> rig) {
+                                      std::shared_ptr<SimulatedRig> rig,
+                                      device::StreamOptions options = {}) {
   auto decoder = codec::makeDecoder(choice.protocol.toStdString());
   // Every live link goes through a tap, so the dashboard can start recording at any moment.
   auto tapped = std::make_unique<RecordingTap>(std::move(transport));
   RecordingTap* tap = tapped.get();
-  auto reader = std::make_unique<device::StreamReader>(std::move(tapped), std::move(decoder));
+  auto reader = std::make_unique<device::StreamReader>(std::move(tapped), std::move(decoder),
+                                                       std::move(options));
   reader->start();
   return std::make_unique<DeviceLink>(choice, std::move(reader), std::move(rig), tap);
 }
@@ -142,8 +151,10 @@ std::unique_ptr<DeviceLink> openSimulatedLink(const DeviceChoice& choice,
 std::unique_ptr<DeviceLink> openReplayLink(const DeviceChoice& choice, const std::string& path,
                                            std::size_t port, double speed,
                                            std::chrono::steady_clock::time_point start) {
+  device::StreamOptions options;
+  options.preConnect.windowS = 0;  // a recording's gaps all count; fast replays squeeze host time
   return startLink(choice, std::make_unique<device::ReplayTransport>(path, port, speed, start),
-                   nullptr);
+                   nullptr, std::move(options));
 }
 
 }  // namespace magcal::ui

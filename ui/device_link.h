@@ -39,7 +39,8 @@ class DeviceLink {
   device::WriteResult writeCalibration(const Calibration& calibration, bool validationPassed,
                                        const std::vector<std::uint8_t>& neuralModel = {});
   /// What the device holds now (read back), if its protocol can tell; `why` says why not.
-  std::optional<Calibration> readCalibration(std::string& why);
+  /// `holdsNone` (optional) is set when the device answered that it holds no calibration.
+  std::optional<Calibration> readCalibration(std::string& why, bool* holdsNone = nullptr);
   [[nodiscard]] const DeviceChoice& choice() const { return choice_; }
   [[nodiscard]] std::string identity() const;
   [[nodiscard]] bool simulated() const { return rig_ != nullptr; }

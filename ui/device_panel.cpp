@@ -43,7 +43,15 @@ DevicePanel::DevicePanel(const QString& title, const QString& defaultProtocol, Q
   protocol_->addItem(tr("MotionCal / Adafruit (Raw:)"), QStringLiteral("motioncal"));
   protocol_->addItem(tr("NMEA 0183 (HDT/HDG)"), QStringLiteral("nmea"));
   protocol_->setCurrentIndex(std::max(0, protocol_->findData(defaultProtocol)));
+  protocol_->setObjectName(QStringLiteral("protocol"));
+  port_->setObjectName(QStringLiteral("port"));
+  baud_->setObjectName(QStringLiteral("baud"));
+  connect_->setObjectName(QStringLiteral("connect"));
+  errors_->setObjectName(QStringLiteral("errors"));
   port_->setEditable(true);
+  // Enter in the port box must not add the typed name as a list entry: such an entry has no port
+  // data, and choice() would then connect to an empty name.
+  port_->setInsertPolicy(QComboBox::NoInsert);
   port_->setMinimumContentsLength(14);
   for (int b : {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600})
     baud_->addItem(QString::number(b), b);
@@ -103,9 +111,13 @@ void DevicePanel::refreshPorts() {
 DeviceChoice DevicePanel::choice() const {
   DeviceChoice c;
   c.protocol = protocol_->currentData().toString();
+  // A listed entry shows a label ("/dev/ttyUSB0 - FT232R") and carries the port name as data;
+  // anything typed is the port name itself.
   const int i = port_->currentIndex();
-  c.port = (i >= 0 && port_->itemText(i) == port_->currentText()) ? port_->itemData(i).toString()
-                                                                  : port_->currentText();
+  const QString listed = i >= 0 && port_->itemText(i) == port_->currentText()
+                             ? port_->itemData(i).toString()
+                             : QString();
+  c.port = listed.isEmpty() ? port_->currentText().trimmed() : listed;
   c.baud = baud_->currentData().toInt();
   return c;
 }

@@ -135,6 +135,7 @@ void MainWindow::openWizard() {
   if (current_ && !current_->raw.empty()) {
     // Continue an opened session: its samples are collected, so the wizard starts at the fit.
     restoreWizard(*current_, wizard->state());
+    wizard->numberTitles();  // the session decides the path
     wizard->setStartId(CalibrationWizard::Fit);
   }
   connect(wizard, &QWizard::finished, this, [this, wizard](int) {

@@ -36,6 +36,111 @@ QString matrixRows(const Eigen::Matrix3d& m) {
   return out;
 }
 
+const char* pathName(WizardPath path) {
+  switch (path) {
+    case WizardPath::WithReference:
+      return "with_reference";
+    case WizardPath::MagnetometerOnly:
+      return "magnetometer_only";
+    case WizardPath::VerifyOnly:
+      return "verify_only";
+  }
+  return "?";
+}
+
+QString pathDescription(WizardPath path) {
+  switch (path) {
+    case WizardPath::WithReference:
+      return QStringLiteral("calibration with a reference IMU (heading trained and validated)");
+    case WizardPath::MagnetometerOnly:
+      return QStringLiteral(
+          "magnetometer only: the heading pages were skipped because no reference IMU was "
+          "connected, so no heading correction was trained or checked against a true heading; "
+          "heading accuracy is predicted from the magnetometer fit");
+    case WizardPath::VerifyOnly:
+      return QStringLiteral(
+          "verify only: the calibration the device holds was checked; nothing was written");
+  }
+  return {};
+}
+
+QString magValidationHtml(const MagnetometerValidation& v) {
+  QString h = QStringLiteral(
+                  "<h2>Validation on held-out samples</h2><p>%1: the fit repeated on "
+                  "%2 samples, judged on %3 it never saw.</p>")
+                  .arg(passFail(v.pass))
+                  .arg(v.trainCount)
+                  .arg(v.heldOutCount);
+  h += QStringLiteral("<table><tr><th></th><th>before (raw)</th><th>after</th></tr>");
+  auto row = [&](const QString& k, const QString& a, const QString& b) {
+    h += QStringLiteral("<tr><th align=left>%1</th><td>%2</td><td>%3</td></tr>").arg(k, a, b);
+  };
+  row(QStringLiteral("|B| spread, held-out (std / mean)"),
+      QStringLiteral("%1 %").arg(v.spreadBeforePercent, 0, 'f', 2),
+      QStringLiteral("%1 %").arg(v.spreadAfterPercent, 0, 'f', 2));
+  row(QStringLiteral("residual about the sphere, held-out RMS"), QStringLiteral("-"),
+      QStringLiteral("%1 uT (%2 %; training %3 uT)")
+          .arg(v.heldOutResidualRms, 0, 'f', 3)
+          .arg(v.heldOutResidualPercent, 0, 'f', 2)
+          .arg(v.trainResidualRms, 0, 'f', 3));
+  row(QStringLiteral("heading error, level, RMS (predicted)"),
+      QStringLiteral("%1 deg").arg(v.headingBeforeDeg, 0, 'f', 2),
+      QStringLiteral("%1 deg (1 sigma, fit covariance) &plusmn; %2 deg (training vs all-samples "
+                     "fit)")
+          .arg(v.headingAfterDeg, 0, 'f', 2)
+          .arg(v.headingAfterUncertaintyDeg, 0, 'f', 2));
+  row(QStringLiteral("heading noise of one reading"), QStringLiteral("-"),
+      QStringLiteral("%1 &plusmn; %2 deg")
+          .arg(v.readingHeadingDeg, 0, 'f', 2)
+          .arg(v.readingHeadingSigmaDeg, 0, 'f', 2));
+  row(QStringLiteral("coverage (all samples)"), QStringLiteral("-"),
+      QStringLiteral("%1 % of regions, gaps %2 %")
+          .arg(v.coverage.fraction * 100, 0, 'f', 0)
+          .arg(v.coverage.gapsPercent, 0, 'f', 1));
+  h += QStringLiteral("</table>");
+  for (const auto& f : v.failures) h += QStringLiteral("<p>fail: %1</p>").arg(esc(f));
+  return h;
+}
+
+QString verificationHtml(const StoredCalibrationCheck& c) {
+  QString h = QStringLiteral(
+                  "<h2>Verification of the stored calibration</h2><p>Verdict: <b>%1</b>"
+                  ". Nothing was written to the device.</p><ul>")
+                  .arg(QString::fromLatin1(verdictName(c.verdict)).toUpper());
+  for (const auto& r : c.reasons) h += QStringLiteral("<li>%1</li>").arg(esc(r));
+  h += QStringLiteral(
+      "</ul><table><tr><th></th><th>stored on the device</th><th>fresh fit</th></tr>");
+  auto vec = [](const Eigen::Vector3d& v) {
+    return QStringLiteral("(%1, %2, %3)")
+        .arg(v.x(), 0, 'f', 3)
+        .arg(v.y(), 0, 'f', 3)
+        .arg(v.z(), 0, 'f', 3);
+  };
+  auto row = [&](const QString& k, const QString& a, const QString& b) {
+    h += QStringLiteral("<tr><th align=left>%1</th><td>%2</td><td>%3</td></tr>").arg(k, a, b);
+  };
+  const Calibration& f = c.fresh.calibration;
+  row(QStringLiteral("hard iron b (uT)"),
+      c.stored ? vec(c.stored->hardIron) : QStringLiteral("none (factory state)"), vec(f.hardIron));
+  row(QStringLiteral("|B| R (uT)"),
+      c.stored ? QString::number(c.stored->fieldStrength, 'f', 3) : QString(),
+      QString::number(f.fieldStrength, 'f', 3));
+  row(QStringLiteral("residual on the new samples, RMS"),
+      c.stored ? QStringLiteral("%1 uT (%2 %)")
+                     .arg(c.storedResidualRms, 0, 'f', 3)
+                     .arg(c.storedResidualPercent, 0, 'f', 2)
+               : QString(),
+      QStringLiteral("%1 uT (%2 %)")
+          .arg(c.fresh.residualRms, 0, 'f', 3)
+          .arg(c.fresh.residualRmsPercent, 0, 'f', 2));
+  row(QStringLiteral("heading difference stored vs fresh, level RMS"),
+      c.stored ? QStringLiteral("%1 deg").arg(c.headingDifferenceDeg, 0, 'f', 2) : QString(),
+      QStringLiteral("predicted error %1 deg (1 sigma)")
+          .arg(c.fresh.predictedHeadingErrorDeg, 0, 'f', 2));
+  h += QStringLiteral("</table>");
+  return h;
+}
+
 }  // namespace
 
 QString reportHtml(const WizardState& s, const ReportMeta& meta,
@@ -62,12 +167,25 @@ QString reportHtml(const WizardState& s, const ReportMeta& meta,
           .arg(s.expected.totalUt, 0, 'f', 2)
           .arg(s.expected.dipDeg, 0, 'f', 2)
           .arg(s.expected.declinationDeg, 0, 'f', 2));
+  row(QStringLiteral("Path"), pathDescription(s.path).toHtmlEscaped());
+  if (s.path == WizardPath::VerifyOnly) {
+    row(QStringLiteral("Verdict"),
+        s.verification
+            ? QStringLiteral("<b>%1</b>")
+                  .arg(QString::fromLatin1(verdictName(s.verification->verdict)).toUpper())
+            : QStringLiteral("none: ") + s.verificationError.toHtmlEscaped());
+    h += QStringLiteral("</table>");
+    if (s.verification) h += verificationHtml(*s.verification);
+    h += QStringLiteral("</body></html>");
+    return h;
+  }
   row(QStringLiteral("Fit verdict"),
       s.fit ? passFail(s.fit->verdict.pass) + (s.fitVerdictOverridden
                                                    ? QStringLiteral(" (overridden by the operator)")
                                                    : QString())
             : QStringLiteral("no fit"));
-  row(QStringLiteral("Heading validation"),
+  row(s.path == WizardPath::MagnetometerOnly ? QStringLiteral("Held-out validation")
+                                             : QStringLiteral("Heading validation"),
       passFail(s.validationPassed) +
           (s.validationOverridden
                ? QStringLiteral(" <b>(OVERRIDDEN by the operator: written despite failing)</b>")
@@ -100,7 +218,9 @@ QString reportHtml(const WizardState& s, const ReportMeta& meta,
     h += QStringLiteral("<img src='%1' width='520'>").arg(imageSource(QStringLiteral("cloud")));
     h += QStringLiteral("<pre>%1</pre>").arg(esc(f.report()));
   }
-  if (s.comparison) {
+  if (s.path == WizardPath::MagnetometerOnly && s.magValidation)
+    h += magValidationHtml(*s.magValidation);
+  if (s.comparison && s.path == WizardPath::WithReference) {
     h += QStringLiteral("<h2>Heading on held-out data</h2><p>Chosen correction: <b>%1</b>.</p>")
              .arg(s.chosenMethod.toHtmlEscaped());
     h += QStringLiteral("<pre>%1</pre>").arg(esc(evaluation::formatComparison(*s.comparison)));
@@ -133,6 +253,7 @@ nlohmann::json reportJson(const WizardState& s, const ReportMeta& meta) {
   j["operator"] = meta.operatorName.toStdString();
   j["date_utc"] = meta.dateUtc.toStdString();
   j["location"] = meta.location.toStdString();
+  j["path"] = pathName(s.path);
   j["expected_field"] = {{"total_ut", s.expected.totalUt},
                          {"dip_deg", s.expected.dipDeg},
                          {"declination_deg", s.expected.declinationDeg}};
@@ -158,6 +279,48 @@ nlohmann::json reportJson(const WizardState& s, const ReportMeta& meta) {
     j["validation"]["why"] = s.choice->why;
     j["validation"]["failures"] = s.choice->failures;
     if (s.selection) j["validation"]["selection"] = evaluation::toJson(*s.selection);
+  }
+  if (s.path == WizardPath::MagnetometerOnly) {
+    j["heading_pages_skipped"] = "no reference IMU connected";
+    if (const auto& v = s.magValidation)
+      j["magnetometer_validation"] = {
+          {"pass", v->pass},
+          {"failures", v->failures},
+          {"train_samples", v->trainCount},
+          {"held_out_samples", v->heldOutCount},
+          {"train_residual_rms_ut", v->trainResidualRms},
+          {"held_out_residual_rms_ut", v->heldOutResidualRms},
+          {"held_out_residual_percent", v->heldOutResidualPercent},
+          {"spread_before_percent", v->spreadBeforePercent},
+          {"spread_after_percent", v->spreadAfterPercent},
+          {"heading_before_deg", v->headingBeforeDeg},
+          {"heading_after_deg", v->headingAfterDeg},
+          {"heading_after_uncertainty_deg", v->headingAfterUncertaintyDeg},
+          {"reading_heading_deg", v->readingHeadingDeg},
+          {"reading_heading_sigma_deg", v->readingHeadingSigmaDeg},
+          {"coverage_percent", 100 * v->coverage.fraction},
+          {"gaps_percent", v->coverage.gapsPercent}};
+  }
+  if (s.path == WizardPath::VerifyOnly) {
+    nlohmann::json v;
+    if (const auto& c = s.verification) {
+      v = {{"verdict", verdictName(c->verdict)},
+           {"reasons", c->reasons},
+           {"holds_calibration", c->stored.has_value()},
+           {"stored_residual_rms_ut", c->storedResidualRms},
+           {"stored_residual_percent", c->storedResidualPercent},
+           {"heading_difference_deg", c->headingDifferenceDeg},
+           {"hard_iron_change_ut", c->hardIronChangeUt},
+           {"fresh_fit_pass", c->fresh.verdict.pass},
+           {"fresh_predicted_heading_error_deg", c->fresh.predictedHeadingErrorDeg}};
+      if (c->stored)
+        v["stored_hard_iron_ut"] = {c->stored->hardIron.x(), c->stored->hardIron.y(),
+                                    c->stored->hardIron.z()};
+    } else {
+      v = {{"verdict", "none"}, {"error", s.verificationError.toStdString()}};
+    }
+    v["written"] = false;
+    j["verification"] = v;
   }
   if (s.writeResult)
     j["write"] = {{"ok", s.writeResult->ok()},

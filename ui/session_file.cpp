@@ -318,6 +318,10 @@ void restoreWizard(const SessionFile& s, WizardState& st) {
   st.validationPassed = s.validationPassed;
   st.validationOverridden = s.validationOverridden;
   st.deviceIdentity = QString::fromStdString(s.ahrs.identity);
+  // A session made without a reference continues on the magnetometer-only path (the wizard then
+  // starts at the fit and goes on to the held-out check, not to the heading pages).
+  st.path = s.reference.protocol.empty() && s.recording.t.empty() ? WizardPath::MagnetometerOnly
+                                                                  : WizardPath::WithReference;
 }
 
 }  // namespace magcal::ui

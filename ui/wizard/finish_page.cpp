@@ -58,13 +58,34 @@ FinishPage::FinishPage(WizardState& state)
 
 void FinishPage::initializePage() {
   const bool wrote = s_.writeResult && s_.writeResult->ok();
-  summary_->setText(tr("Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.")
-                        .arg(s_.fit && s_.fit->verdict.pass ? tr("pass") : tr("fail"))
-                        .arg(s_.validationPassed ? tr("pass") : tr("fail"))
-                        .arg(s_.validationOverridden ? tr(" (overridden)") : QString())
-                        .arg(wrote ? tr("<b style='color:#2ca02c'>written and verified</b>")
-                                   : tr("<b>not written</b>"))
-                        .arg(s_.chosenMethod.toHtmlEscaped()));
+  const QString written =
+      wrote ? tr("<b style='color:#2ca02c'>written and verified</b>") : tr("<b>not written</b>");
+  switch (s_.path) {
+    case WizardPath::WithReference:
+      summary_->setText(tr("Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.")
+                            .arg(s_.fit && s_.fit->verdict.pass ? tr("pass") : tr("fail"))
+                            .arg(s_.validationPassed ? tr("pass") : tr("fail"))
+                            .arg(s_.validationOverridden ? tr(" (overridden)") : QString())
+                            .arg(written)
+                            .arg(s_.chosenMethod.toHtmlEscaped()));
+      break;
+    case WizardPath::MagnetometerOnly:
+      summary_->setText(tr("Magnetometer only. Fit: %1. Held-out validation: %2%3. Write-back: "
+                           "%4. The heading pages were skipped: no reference IMU.")
+                            .arg(s_.fit && s_.fit->verdict.pass ? tr("pass") : tr("fail"))
+                            .arg(s_.validationPassed ? tr("pass") : tr("fail"))
+                            .arg(s_.validationOverridden ? tr(" (overridden)") : QString())
+                            .arg(written));
+      break;
+    case WizardPath::VerifyOnly:
+      summary_->setText(
+          s_.verification
+              ? tr("Verify only. Verdict: <b>%1</b>. Nothing was written to the device; save "
+                   "the report.")
+                    .arg(QString::fromLatin1(verdictName(s_.verification->verdict)))
+              : tr("Verify only. No verdict: %1").arg(s_.verificationError.toHtmlEscaped()));
+      break;
+  }
 }
 
 QStringList FinishPage::saveAll(const QString& folder) {
@@ -82,7 +103,8 @@ QStringList FinishPage::saveAll(const QString& folder) {
   session.operatorName = operator_->text().toStdString();
   session.location = location_->text().toStdString();
   session.dateUtc = meta.dateUtc.toStdString();
-  if (session.calibration) {
+  // Verify only writes nothing but the record of the check: no calibration file to load.
+  if (session.calibration && s_.path != WizardPath::VerifyOnly) {
     io::writeCalibrationFile((base + QStringLiteral("-calibration.json")).toStdString(),
                              *session.calibration);
     written << base + QStringLiteral("-calibration.json");

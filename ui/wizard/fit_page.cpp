@@ -104,13 +104,8 @@ void FitPage::start() {
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   pending_ = std::make_shared<FitResult>();
   error_ = std::make_shared<QString>();
-  FitOptions options;
-  options.model = FitModel::Auto;
-  options.expectedFieldStrength = s_.expected.totalUt;
-  options.expectedDipDeg = s_.expected.dipDeg;
-  const bool haveAcc = std::all_of(s_.acc.begin(), s_.acc.end(),
-                                   [](const Eigen::Vector3d& a) { return a.allFinite(); });
-  if (haveAcc) options.accelerometer = s_.acc;
+  // The held-out check (magnetometer only) repeats this fit with the same options.
+  FitOptions options = wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc);
   auto flag = cancelFlag_;
   options.cancelled = [flag] { return flag->load(); };
   // The worker gets copies only: the page may be left (and cancel) while it runs.

@@ -17,6 +17,7 @@ class QTableWidget;
 class QTextEdit;
 class QComboBox;
 class QDoubleSpinBox;
+class QButtonGroup;
 
 namespace magcal::ui {
 
@@ -30,13 +31,25 @@ class ConnectPage : public QWizardPage {
   explicit ConnectPage(WizardState& state);
   [[nodiscard]] bool isComplete() const override;
   void initializePage() override;
+  /// Whether the devices connected now allow the path (streaming, protocol can read back).
+  [[nodiscard]] bool allows(WizardPath path) const;
+  void setPath(WizardPath path);  ///< as if the operator clicked its radio button
+  [[nodiscard]] static QString pathTitle(WizardPath path);
+
+ signals:
+  void pathChanged();  ///< state().path changed (by the operator or following the devices)
 
  private:
   void refresh();
+  [[nodiscard]] bool canReadCalibration() const;
+  [[nodiscard]] QString deviceLine(DeviceRole role, const QString& name) const;
   WizardState& s_;
   DevicePanel* ahrs_;
   DevicePanel* reference_;
+  QButtonGroup* paths_;
+  QLabel* allowedText_;
   QLabel* why_;
+  bool userChosePath_ = false;
 };
 
 class CollectPage : public QWizardPage {
@@ -190,6 +203,52 @@ class ValidatePage : public QWizardPage {
   QDoubleSpinBox* margin_;
   QLabel* verdict_;
   QCheckBox* override_;
+};
+
+/// Magnetometer only: the fit repeated on 80 % of the samples and judged on the held-out 20 %.
+class MagValidatePage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit MagValidatePage(WizardState& state);
+  void initializePage() override;
+  void cleanupPage() override;
+  [[nodiscard]] bool isComplete() const override;
+  [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+
+ private:
+  void finished();
+  WizardState& s_;
+  QLabel* verdict_;
+  QTableWidget* figures_;
+  QProgressBar* busy_;
+  QCheckBox* override_;
+  QFutureWatcher<void> watcher_;
+  std::shared_ptr<MagnetometerValidation> pending_;
+  std::shared_ptr<QString> error_;
+};
+
+/// Verify only: reads the device's calibration, fits the new samples, says keep or recalibrate.
+class VerifyPage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit VerifyPage(WizardState& state);
+  void initializePage() override;
+  void cleanupPage() override;
+  [[nodiscard]] bool isComplete() const override;
+  [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+  [[nodiscard]] QString verdictText() const;
+
+ private:
+  void start();
+  void finished();
+  WizardState& s_;
+  QLabel* verdict_;
+  QTableWidget* figures_;
+  QProgressBar* busy_;
+  QPushButton* retry_;
+  QFutureWatcher<void> watcher_;
+  struct Outcome;
+  std::shared_ptr<Outcome> pending_;
 };
 
 class WritePage : public QWizardPage {

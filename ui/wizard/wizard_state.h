@@ -15,6 +15,8 @@
 #include "device/simulator/motion.h"
 #include "device/writeback/write_result.h"
 #include "ui/live_dashboard.h"
+#include "ui/wizard/magnetometer_validation.h"
+#include "ui/wizard/stored_calibration_check.h"
 
 namespace magcal::ui {
 
@@ -38,8 +40,16 @@ struct WizardSettings {
   double choiceMarginDeg = 0.05;     ///< a correction must beat none by this on validation
 };
 
+/// What the wizard does, chosen on the connect page from what the connected devices allow.
+enum class WizardPath {
+  WithReference,     ///< fit, then heading correction trained and judged against a reference IMU
+  MagnetometerOnly,  ///< fit, held-out magnetometer validation, write; no heading pages
+  VerifyOnly,        ///< record, compare with the calibration the device holds; nothing written
+};
+
 struct WizardState {
   DeviceSession* session = nullptr;
+  WizardPath path = WizardPath::WithReference;
   WizardSettings settings;
   ExpectedField expected;
   // Collect
@@ -48,6 +58,11 @@ struct WizardState {
   // Fit
   std::optional<FitResult> fit;
   bool fitVerdictOverridden = false;
+  // Magnetometer-only path: the fit checked on held-out samples
+  std::optional<MagnetometerValidation> magValidation;
+  // Verify-only path: the device's calibration against a fresh fit of the new samples
+  std::optional<StoredCalibrationCheck> verification;
+  QString verificationError;  ///< why the device's calibration could not be read, if so
   // Heading data
   evaluation::HeadingRecording recording;
   std::optional<evaluation::HeadingData> headingData;

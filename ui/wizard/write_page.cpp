@@ -94,7 +94,9 @@ void WritePage::initializePage() {
       allowed
           ? tr("Ready to write the %1 calibration%2.")
                 .arg(QString::fromStdString(toString(s_.fit->model)))
-                .arg(s_.chosenMethod == QLatin1String("network") ? tr(" and the heading network")
+                .arg(s_.path == WizardPath::MagnetometerOnly
+                         ? tr(" (magnetometer only: no heading correction without a reference)")
+                     : s_.chosenMethod == QLatin1String("network") ? tr(" and the heading network")
                      : s_.chosenMethod == QLatin1String("deviation_table")
                          ? tr("; the chosen deviation table has no place on the device and goes "
                               "into the calibration file")

@@ -122,10 +122,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Choose the AHRS to calibrate and the reference IMU. Both must deliver data before the wizard goes on.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Use the simulated devices</source>
         <translation type="unfinished"></translation>
     </message>
@@ -142,11 +138,79 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;Both devices deliver data. Press Next.&lt;/span&gt;</source>
+        <source>Connect the AHRS to calibrate, and the reference IMU if you have one, then choose what to do. Below it says which paths the connected devices allow.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#d62728&apos;&gt;Cannot go on: %1.&lt;/span&gt;</source>
+        <source>What to do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate with a reference IMU: fit the magnetometer, then train and validate a heading correction against the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the magnetometer only (no reference): fit, validate on held-out samples, write; the heading pages are skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verify only: record, compare with the calibration the device holds, report keep or recalibrate; nothing is written</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With the devices connected now:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>with a reference IMU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>needs the AHRS and the reference streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>needs the reference IMU streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>magnetometer only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>needs the AHRS streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>verify only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the AHRS protocol cannot report the calibration it holds (MAHRS can)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;small&gt;No reference IMU: heading can be predicted from the magnetometer fit, but no heading correction can be trained or checked against a true heading.&lt;/small&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;Ready: %1. Press Next.&lt;/span&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the AHRS protocol cannot report the calibration it holds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#d62728&apos;&gt;Cannot go on (%1): %2.&lt;/span&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calibrate with a reference IMU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calibrate the magnetometer only</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -313,6 +377,18 @@
     </message>
     <message>
         <source>Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer only. Fit: %1. Held-out validation: %2%3. Write-back: %4. The heading pages were skipped: no reference IMU.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verify only. Verdict: &lt;b&gt;%1&lt;/b&gt;. Nothing was written to the device; save the report.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verify only. No verdict: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -690,6 +766,93 @@
     </message>
     <message>
         <source>Cannot replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::MagValidatePage</name>
+    <message>
+        <source>Write although validation failed (needs confirmation, recorded in the report)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Validate on held-out samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without a reference IMU the calibration is checked on samples the fit never saw: the fit is repeated on 80 % of them and judged on the other 20 %. Nothing is written to the device before this page passes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>before calibration (raw)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>after calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|B| spread, held-out (std / mean)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>residual about the sphere, held-out RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>heading error, level, RMS (predicted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>heading noise of one reading (held-out)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coverage of the sphere (all samples)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples (training / held-out)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The heading pages are skipped on this path: with no reference heading, no heading correction can be trained or judged. The heading figures here are predicted from the magnetometer alone (level unit, expected dip).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write a calibration that failed validation?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The held-out check is outside its limits. Write it to the device anyway? The report will say so.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting %1 training samples and checking the held-out ones...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The held-out check failed to run:&lt;/b&gt; %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (1 sigma)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 % of regions, gaps %2 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;PASS&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;FAIL&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> held-out residual %1 uT (training %2 uT), predicted heading error %3 deg (1 sigma; limits: residual %4 % of R, heading %5 deg, gaps %6 %).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1141,6 +1304,93 @@
     </message>
 </context>
 <context>
+    <name>magcal::ui::VerifyPage</name>
+    <message>
+        <source>Read the device again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verify the device&apos;s calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration the device holds is read back and judged on the samples just recorded, against a fresh fit of them. Nothing is written to the device.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stored on the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fresh fit of these samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hard iron b (uT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|B| R (uT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>residual on these samples, RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>heading difference, level, RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicted heading error (1 sigma)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The AHRS is not connected.&lt;/b&gt; Reconnect it and read again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the device&apos;s calibration and fitting %1 samples...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The check failed:&lt;/b&gt; %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The device&apos;s calibration could not be read:&lt;/b&gt; %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none (factory state)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(the comparison)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;KEEP&lt;/b&gt; the calibration the device holds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;RECALIBRATE&lt;/b&gt;: the calibration the device holds no longer fits this unit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#b07000&apos;&gt;CANNOT TELL&lt;/b&gt;: these samples do not determine a calibration.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;small&gt;Nothing was written to the device.&lt;/small&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>magcal::ui::WritePage</name>
     <message>
         <source>Write calibration to the device</source>
@@ -1234,6 +1484,10 @@
     </message>
     <message>
         <source>; validation chose no heading correction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (magnetometer only: no heading correction without a reference)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

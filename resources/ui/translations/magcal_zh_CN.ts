@@ -122,10 +122,6 @@
         <translation>1. 连接</translation>
     </message>
     <message>
-        <source>Choose the AHRS to calibrate and the reference IMU. Both must deliver data before the wizard goes on.</source>
-        <translation>选择待校准的 AHRS 和参考 IMU。两者都有数据后向导才能继续。</translation>
-    </message>
-    <message>
         <source>Use the simulated devices</source>
         <translation>使用模拟设备</translation>
     </message>
@@ -142,12 +138,80 @@
         <translation>参考</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;Both devices deliver data. Press Next.&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#2ca02c&apos;&gt;两台设备都有数据。请按“下一步”。&lt;/span&gt;</translation>
+        <source>Connect the AHRS to calibrate, and the reference IMU if you have one, then choose what to do. Below it says which paths the connected devices allow.</source>
+        <translation>连接待校准的 AHRS，如有参考 IMU 也一并连接，然后选择要做的事。下方说明已连接的设备允许哪些流程。</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:#d62728&apos;&gt;Cannot go on: %1.&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#d62728&apos;&gt;无法继续：%1。&lt;/span&gt;</translation>
+        <source>What to do</source>
+        <translation>要做的事</translation>
+    </message>
+    <message>
+        <source>Calibrate with a reference IMU: fit the magnetometer, then train and validate a heading correction against the reference</source>
+        <translation>使用参考 IMU 校准：拟合磁力计，然后对照参考训练并验证航向修正</translation>
+    </message>
+    <message>
+        <source>Calibrate the magnetometer only (no reference): fit, validate on held-out samples, write; the heading pages are skipped</source>
+        <translation>仅校准磁力计（无参考）：拟合、用留出样本验证、写入；跳过航向页面</translation>
+    </message>
+    <message>
+        <source>Verify only: record, compare with the calibration the device holds, report keep or recalibrate; nothing is written</source>
+        <translation>仅验证：记录数据，与设备中保存的校准比较，报告“保留”或“重新校准”；不写入任何内容</translation>
+    </message>
+    <message>
+        <source>With the devices connected now:</source>
+        <translation>以当前连接的设备：</translation>
+    </message>
+    <message>
+        <source>with a reference IMU</source>
+        <translation>使用参考 IMU</translation>
+    </message>
+    <message>
+        <source>needs the AHRS and the reference streaming</source>
+        <translation>需要 AHRS 和参考 IMU 都在输出数据</translation>
+    </message>
+    <message>
+        <source>needs the reference IMU streaming</source>
+        <translation>需要参考 IMU 在输出数据</translation>
+    </message>
+    <message>
+        <source>magnetometer only</source>
+        <translation>仅磁力计</translation>
+    </message>
+    <message>
+        <source>needs the AHRS streaming</source>
+        <translation>需要 AHRS 在输出数据</translation>
+    </message>
+    <message>
+        <source>verify only</source>
+        <translation>仅验证</translation>
+    </message>
+    <message>
+        <source>the AHRS protocol cannot report the calibration it holds (MAHRS can)</source>
+        <translation>该 AHRS 协议无法读出其保存的校准（MAHRS 可以）</translation>
+    </message>
+    <message>
+        <source>&lt;small&gt;No reference IMU: heading can be predicted from the magnetometer fit, but no heading correction can be trained or checked against a true heading.&lt;/small&gt;</source>
+        <translation>&lt;small&gt;没有参考 IMU：航向误差只能由磁力计拟合预测，无法训练航向修正，也无法对照真实航向检验。&lt;/small&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#2ca02c&apos;&gt;Ready: %1. Press Next.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#2ca02c&apos;&gt;就绪：%1。请按“下一步”。&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>the AHRS protocol cannot report the calibration it holds</source>
+        <translation>该 AHRS 协议无法读出其保存的校准</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#d62728&apos;&gt;Cannot go on (%1): %2.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#d62728&apos;&gt;无法继续（%1）：%2。&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>calibrate with a reference IMU</source>
+        <translation>使用参考 IMU 校准</translation>
+    </message>
+    <message>
+        <source>calibrate the magnetometer only</source>
+        <translation>仅校准磁力计</translation>
     </message>
 </context>
 <context>
@@ -315,6 +379,18 @@
     <message>
         <source>Fit: %1. Heading validation: %2 (correction: %5)%3. Write-back: %4.</source>
         <translation>拟合：%1。航向验证：%2（校正方法：%5）%3。写回：%4。</translation>
+    </message>
+    <message>
+        <source>Magnetometer only. Fit: %1. Held-out validation: %2%3. Write-back: %4. The heading pages were skipped: no reference IMU.</source>
+        <translation>仅磁力计。拟合：%1。留出样本验证：%2%3。写回：%4。已跳过航向页面：没有参考 IMU。</translation>
+    </message>
+    <message>
+        <source>Verify only. Verdict: &lt;b&gt;%1&lt;/b&gt;. Nothing was written to the device; save the report.</source>
+        <translation>仅验证。结论：&lt;b&gt;%1&lt;/b&gt;。未向设备写入任何内容；请保存报告。</translation>
+    </message>
+    <message>
+        <source>Verify only. No verdict: %1</source>
+        <translation>仅验证。无结论：%1</translation>
     </message>
 </context>
 <context>
@@ -692,6 +768,93 @@
     <message>
         <source>Cannot replay</source>
         <translation>无法回放</translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::MagValidatePage</name>
+    <message>
+        <source>Write although validation failed (needs confirmation, recorded in the report)</source>
+        <translation>验证未通过仍写入（需要确认，并记入报告）</translation>
+    </message>
+    <message>
+        <source>Validate on held-out samples</source>
+        <translation>用留出样本验证</translation>
+    </message>
+    <message>
+        <source>Without a reference IMU the calibration is checked on samples the fit never saw: the fit is repeated on 80 % of them and judged on the other 20 %. Nothing is written to the device before this page passes.</source>
+        <translation>没有参考 IMU 时，用拟合从未见过的样本检验校准：用 80 % 的样本重新拟合，在其余 20 % 上评判。本页通过之前不会向设备写入任何内容。</translation>
+    </message>
+    <message>
+        <source>before calibration (raw)</source>
+        <translation>校准前（原始）</translation>
+    </message>
+    <message>
+        <source>after calibration</source>
+        <translation>校准后</translation>
+    </message>
+    <message>
+        <source>|B| spread, held-out (std / mean)</source>
+        <translation>|B| 离散度，留出样本（标准差 / 均值）</translation>
+    </message>
+    <message>
+        <source>residual about the sphere, held-out RMS</source>
+        <translation>相对球面的残差，留出样本 RMS</translation>
+    </message>
+    <message>
+        <source>heading error, level, RMS (predicted)</source>
+        <translation>航向误差，水平，RMS（预测）</translation>
+    </message>
+    <message>
+        <source>heading noise of one reading (held-out)</source>
+        <translation>单次读数的航向噪声（留出样本）</translation>
+    </message>
+    <message>
+        <source>coverage of the sphere (all samples)</source>
+        <translation>球面覆盖（全部样本）</translation>
+    </message>
+    <message>
+        <source>samples (training / held-out)</source>
+        <translation>样本（训练 / 留出）</translation>
+    </message>
+    <message>
+        <source>The heading pages are skipped on this path: with no reference heading, no heading correction can be trained or judged. The heading figures here are predicted from the magnetometer alone (level unit, expected dip).</source>
+        <translation>此流程跳过航向页面：没有参考航向，就无法训练或评判航向修正。此处的航向数值仅由磁力计预测（设备水平，按预期磁倾角）。</translation>
+    </message>
+    <message>
+        <source>Write a calibration that failed validation?</source>
+        <translation>写入未通过验证的校准？</translation>
+    </message>
+    <message>
+        <source>The held-out check is outside its limits. Write it to the device anyway? The report will say so.</source>
+        <translation>留出样本检验超出限值。仍要写入设备吗？报告会注明这一点。</translation>
+    </message>
+    <message>
+        <source>Fitting %1 training samples and checking the held-out ones...</source>
+        <translation>正在拟合 %1 个训练样本并检验留出样本……</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The held-out check failed to run:&lt;/b&gt; %1</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;留出样本检验无法运行：&lt;/b&gt;%1</translation>
+    </message>
+    <message>
+        <source>%1 (1 sigma)</source>
+        <translation>%1（1 sigma）</translation>
+    </message>
+    <message>
+        <source>%1 % of regions, gaps %2 %</source>
+        <translation>区域的 %1 %，空缺 %2 %</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;PASS&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;通过&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;FAIL&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;未通过&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source> held-out residual %1 uT (training %2 uT), predicted heading error %3 deg (1 sigma; limits: residual %4 % of R, heading %5 deg, gaps %6 %).</source>
+        <translation> 留出样本残差 %1 uT（训练 %2 uT），预测航向误差 %3 度（1 sigma；限值：残差为 R 的 %4 %，航向 %5 度，空缺 %6 %）。</translation>
     </message>
 </context>
 <context>
@@ -1149,6 +1312,93 @@
     </message>
 </context>
 <context>
+    <name>magcal::ui::VerifyPage</name>
+    <message>
+        <source>Read the device again</source>
+        <translation>重新读取设备</translation>
+    </message>
+    <message>
+        <source>Verify the device&apos;s calibration</source>
+        <translation>验证设备中的校准</translation>
+    </message>
+    <message>
+        <source>The calibration the device holds is read back and judged on the samples just recorded, against a fresh fit of them. Nothing is written to the device.</source>
+        <translation>读回设备中保存的校准，在刚记录的样本上与这些样本的新拟合进行比较评判。不向设备写入任何内容。</translation>
+    </message>
+    <message>
+        <source>stored on the device</source>
+        <translation>设备中保存的</translation>
+    </message>
+    <message>
+        <source>fresh fit of these samples</source>
+        <translation>这些样本的新拟合</translation>
+    </message>
+    <message>
+        <source>hard iron b (uT)</source>
+        <translation>硬铁 b (uT)</translation>
+    </message>
+    <message>
+        <source>|B| R (uT)</source>
+        <translation>|B| R (uT)</translation>
+    </message>
+    <message>
+        <source>residual on these samples, RMS</source>
+        <translation>在这些样本上的残差，RMS</translation>
+    </message>
+    <message>
+        <source>heading difference, level, RMS</source>
+        <translation>航向差，水平，RMS</translation>
+    </message>
+    <message>
+        <source>predicted heading error (1 sigma)</source>
+        <translation>预测航向误差（1 sigma）</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>样本</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The AHRS is not connected.&lt;/b&gt; Reconnect it and read again.</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;AHRS 未连接。&lt;/b&gt;请重新连接后再读取。</translation>
+    </message>
+    <message>
+        <source>Reading the device&apos;s calibration and fitting %1 samples...</source>
+        <translation>正在读取设备中的校准并拟合 %1 个样本……</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The check failed:&lt;/b&gt; %1</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;检验失败：&lt;/b&gt;%1</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;The device&apos;s calibration could not be read:&lt;/b&gt; %1</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;无法读取设备中的校准：&lt;/b&gt;%1</translation>
+    </message>
+    <message>
+        <source>none (factory state)</source>
+        <translation>无（出厂状态）</translation>
+    </message>
+    <message>
+        <source>(the comparison)</source>
+        <translation>（比较基准）</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;KEEP&lt;/b&gt; the calibration the device holds.</source>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;保留&lt;/b&gt;设备中保存的校准。</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;RECALIBRATE&lt;/b&gt;: the calibration the device holds no longer fits this unit.</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;重新校准&lt;/b&gt;：设备中保存的校准已不再适合本设备。</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#b07000&apos;&gt;CANNOT TELL&lt;/b&gt;: these samples do not determine a calibration.</source>
+        <translation>&lt;b style=&apos;color:#b07000&apos;&gt;无法判断&lt;/b&gt;：这些样本不足以确定校准。</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;small&gt;Nothing was written to the device.&lt;/small&gt;</source>
+        <translation>&lt;br&gt;&lt;small&gt;未向设备写入任何内容。&lt;/small&gt;</translation>
+    </message>
+</context>
+<context>
     <name>magcal::ui::WritePage</name>
     <message>
         <source>Write calibration to the device</source>
@@ -1245,6 +1495,10 @@
     <message>
         <source>; validation chose no heading correction</source>
         <translation>；验证选择了不做航向校正</translation>
+    </message>
+    <message>
+        <source> (magnetometer only: no heading correction without a reference)</source>
+        <translation>（仅磁力计：没有参考就没有航向修正）</translation>
     </message>
 </context>
 <context>
