@@ -141,7 +141,7 @@ class MainWindowTest : public QObject {
       CalibrationWizard wizard(&session, ExpectedField{50.0, 64.0, 3.0});
       for (int id : wizard.pageIds()) englishTitles << wizard.page(id)->title();
     }
-    QCOMPARE(englishTitles.size(), 8);
+    QCOMPARE(englishTitles.size(), 10);  // eight on the reference path, two on the others
     // The .qm is compiled from resources/ui/translations at build time, next to the programs.
     QCOMPARE(installTranslations(QStringLiteral("zh_CN")), QStringLiteral("zh_CN"));
     {
@@ -179,6 +179,14 @@ class MainWindowTest : public QObject {
                      wizard.page(ids[i])->subTitle().isEmpty(),
                  qPrintable(wizard.page(ids[i])->subTitle()));
       }
+      // The connect page in Chinese with the AHRS alone: path choices and what they need.
+      session.connectDevice(DeviceRole::Ahrs,
+                            {QStringLiteral("mahrs"), QStringLiteral("simulated"), 115200});
+      wizard.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+      QTRY_VERIFY_WITH_TIMEOUT(wizard.currentPage()->isComplete(), 10000);
+      QTest::qWait(300);
+      magcal::test::saveScreenshot(&wizard, QStringLiteral("wizard_1_connect_ahrs_only_zh_CN"));
     }
     QCOMPARE(installTranslations(QStringLiteral("en")), QStringLiteral("en"));
     // And the catalogue as a whole: every message lupdate found has a finished translation.

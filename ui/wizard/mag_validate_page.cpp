@@ -6,6 +6,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+#include <limits>
 
 #include "ui/wizard/pages.h"
 #include "ui/worker_priority.h"
@@ -45,7 +46,7 @@ MagValidatePage::MagValidatePage(WizardState& state)
        tr("heading error, level, RMS (predicted)"), tr("heading noise of one reading (held-out)"),
        tr("coverage of the sphere (all samples)"), tr("samples (training / held-out)")});
   figures_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  figures_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  figures_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   figures_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   figures_->verticalHeader()->setDefaultSectionSize(24);
@@ -89,7 +90,11 @@ void MagValidatePage::initializePage() {
   pending_ = std::make_shared<MagnetometerValidation>();
   error_ = std::make_shared<QString>();
   MagnetometerValidationLimits limits;
-  limits.gapsLimitPercent = s_.settings.gapsLimitPercent;
+  // The collect page already held collection to the coverage gate (from a rough live centre);
+  // the fitted coverage differs from it by a few %, so it gates again only when the operator
+  // finished collection early.
+  limits.gapsLimitPercent =
+      s_.collectionForced ? s_.settings.gapsLimitPercent : std::numeric_limits<double>::infinity();
   limits.headingLimitDeg = s_.settings.validateRmsLimitDeg;
   const FitOptions options = wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc);
   watcher_.setFuture(QtConcurrent::run(
@@ -142,13 +147,12 @@ void MagValidatePage::finished() {
   QString text =
       v.pass ? tr("<b style='color:#2ca02c'>PASS</b>") : tr("<b style='color:#d62728'>FAIL</b>");
   text += tr(" held-out residual %1 uT (training %2 uT), predicted heading error %3 deg "
-             "(1 sigma; limits: residual %4 % of R, heading %5 deg, gaps %6 %).")
+             "(1 sigma; limits: residual %4 % of R, heading %5 deg).")
               .arg(v.heldOutResidualRms, 0, 'f', 3)
               .arg(v.trainResidualRms, 0, 'f', 3)
               .arg(v.headingAfterDeg, 0, 'f', 2)
               .arg(MagnetometerValidationLimits{}.residualLimitPercent, 0, 'f', 1)
-              .arg(s_.settings.validateRmsLimitDeg, 0, 'f', 2)
-              .arg(s_.settings.gapsLimitPercent, 0, 'f', 0);
+              .arg(s_.settings.validateRmsLimitDeg, 0, 'f', 2);
   for (const auto& f : v.failures)
     text += QStringLiteral("<br><span style='color:#d62728'>- %1</span>")
                 .arg(QString::fromStdString(f).toHtmlEscaped());

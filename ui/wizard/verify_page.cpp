@@ -53,7 +53,7 @@ VerifyPage::VerifyPage(WizardState& state)
                                      tr("heading difference, level, RMS"),
                                      tr("predicted heading error (1 sigma)"), tr("samples")});
   figures_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  figures_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  figures_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   figures_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   figures_->verticalHeader()->setDefaultSectionSize(24);

@@ -853,8 +853,8 @@
         <translation>&lt;b style=&apos;color:#d62728&apos;&gt;未通过&lt;/b&gt;</translation>
     </message>
     <message>
-        <source> held-out residual %1 uT (training %2 uT), predicted heading error %3 deg (1 sigma; limits: residual %4 % of R, heading %5 deg, gaps %6 %).</source>
-        <translation> 留出样本残差 %1 uT（训练 %2 uT），预测航向误差 %3 度（1 sigma；限值：残差为 R 的 %4 %，航向 %5 度，空缺 %6 %）。</translation>
+        <source> held-out residual %1 uT (training %2 uT), predicted heading error %3 deg (1 sigma; limits: residual %4 % of R, heading %5 deg).</source>
+        <translation> 留出样本残差 %1 uT（训练 %2 uT），预测航向误差 %3 度（1 sigma；限值：残差为 R 的 %4 %，航向 %5 度）。</translation>
     </message>
 </context>
 <context>
