@@ -57,6 +57,13 @@ FinishPage::FinishPage(WizardState& state)
 }
 
 void FinishPage::initializePage() {
+  // Verify only has no calibration to save: say what is saved.
+  const bool verify = s_.path == WizardPath::VerifyOnly;
+  setSubTitle(verify ? tr("Save the session and the report of the check.")
+                     : tr("Save the calibration file and the session, and export the report."));
+  if (auto* save = findChild<QPushButton*>())
+    save->setText(verify ? tr("Save session and report (HTML, PDF, JSON)...")
+                         : tr("Save calibration, session and report (HTML, PDF, JSON)..."));
   const bool wrote = s_.writeResult && s_.writeResult->ok();
   const QString written =
       wrote ? tr("<b style='color:#2ca02c'>written and verified</b>") : tr("<b>not written</b>");

@@ -391,6 +391,14 @@
         <source>Verify only. No verdict: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Save the session and the report of the check.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save session and report (HTML, PDF, JSON)...</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::FitPage</name>

@@ -392,6 +392,14 @@
         <source>Verify only. No verdict: %1</source>
         <translation>仅验证。无结论：%1</translation>
     </message>
+    <message>
+        <source>Save the session and the report of the check.</source>
+        <translation>保存会话和检验报告。</translation>
+    </message>
+    <message>
+        <source>Save session and report (HTML, PDF, JSON)...</source>
+        <translation>保存会话和报告（HTML、PDF、JSON）……</translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::FitPage</name>
