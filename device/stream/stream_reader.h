@@ -16,6 +16,7 @@
 
 #include "device/codecs/decoder.h"
 #include "device/stream/chunk_ring.h"
+#include "device/stream/pre_connect_gaps.h"
 #include "device/stream/sample_queue.h"
 #include "device/stream/stream_stats.h"
 #include "device/transport/transport.h"
@@ -37,6 +38,8 @@ struct StreamOptions {
   std::size_t ringChunks = 1u << 16;  ///< ~65 s of one-frame chunks at 1 kHz
   /// Reader and decode threads at raised priority (thread_priority.h), live transports only.
   bool raisePriority = true;
+  /// Counter gaps in the backlog a device sent before the port was opened are not lost frames.
+  PreConnectGapOptions preConnect;
 };
 
 class StreamReader {
@@ -95,6 +98,7 @@ class StreamReader {
   mutable std::mutex mutex_;  // guards stats_, messages_
   std::condition_variable messageReady_;
   StreamStats stats_;
+  PreConnectGapFilter preConnect_;  ///< used on the decode thread only
   std::vector<codec::Message> messages_;
   double rateWindowStart_ = 0.0;
   std::uint64_t rateWindowSamples_ = 0;
