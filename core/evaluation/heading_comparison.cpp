@@ -53,7 +53,11 @@ HeadingModels trainHeadingModels(const HeadingData& data, const neural::TimeSpli
   HeadingModels m;
   m.deviationTable = FourierCorrection::deviationTable(h, target);
   m.fourier = FourierCorrection::fit(h, target, o.fourierOrder, o.fourierRidge);
-  m.network = neural::HeadingModel::train(in, target, valIn, valTarget, o.network, &m.report);
+  // The network learns what the Fourier series leaves (tilt dependence, sharper harmonics), so it
+  // starts from the baseline instead of having to rediscover it from random weights.
+  m.network = neural::HeadingModel::train(in, target, valIn, valTarget, o.network, &m.report,
+                                          o.networkOnFourier ? m.fourier.coefficients()
+                                                             : std::vector<double>{});
   return m;
 }
 
@@ -81,12 +85,18 @@ HeadingComparison compareHeadingMethods(const HeadingData& d, const HeadingModel
   HeadingComparison c;
   c.timeOffsetS = d.alignment.offsetS;
   c.timeOffsetConfidence = d.alignment.confidence;
-  for (std::size_t i : indices) c.samples += d.usable[i] ? 1 : 0;
+  std::vector<std::size_t> kept;  // reference present and tilt converged
+  for (std::size_t i : indices) {
+    if (d.usable[i]) kept.push_back(i);
+    c.excludedBeforeConvergence += !d.converged.empty() && !d.converged[i] &&
+                                   std::isfinite(d.referenceDeg[i]);
+  }
+  c.samples = kept.size();
   std::vector<std::string> names{"none", "deviation_table", "fourier"};
   if (!m.network.empty()) names.push_back("network");
   for (const std::string& name : names)
     c.methods.push_back(
-        {name, computeHeadingMetrics(d.t, d.referenceDeg, correctedHeadingDeg(d, m, name), indices,
+        {name, computeHeadingMetrics(d.t, d.referenceDeg, correctedHeadingDeg(d, m, name), kept,
                                      blockS)});
   return c;
 }
@@ -97,13 +107,16 @@ nlohmann::json toJson(const HeadingComparison& c) {
   return {{"methods", methods},
           {"time_offset_s", c.timeOffsetS},
           {"time_offset_confidence", c.timeOffsetConfidence},
-          {"samples", c.samples}};
+          {"samples", c.samples},
+          {"excluded_before_convergence", c.excludedBeforeConvergence}};
 }
 
 std::string formatComparison(const HeadingComparison& c) {
   std::ostringstream s;
   s << "held-out samples: " << c.samples << ", time offset " << c.timeOffsetS << " s (confidence "
-    << c.timeOffsetConfidence << ")\n\n";
+    << c.timeOffsetConfidence << ")\n";
+  s << "samples before the tilt filter converged (left out of every figure): "
+    << c.excludedBeforeConvergence << "\n\n";
   s << "reference";
   for (const auto& m : c.methods) s << " " << (m.name.size() > 9 ? m.name.substr(0, 9) : m.name);
   s << "\n";

@@ -18,6 +18,9 @@ struct ComparisonOptions {
   int fourierOrder = 6;
   double fourierRidge = 1e-4;
   neural::HeadingModelOptions network;
+  /// The network learns the residual of the Fourier series (its first stage) instead of the whole
+  /// correction; it falls back to the series alone when the residual does not help on validation.
+  bool networkOnFourier = true;
   neural::SplitOptions split;
   double blockS = 1.0;  ///< block length of the headline figures
 };
@@ -38,7 +41,10 @@ struct HeadingComparison {
   std::vector<MethodMetrics> methods;
   double timeOffsetS = 0;
   double timeOffsetConfidence = 0;
-  std::size_t samples = 0;  ///< samples evaluated
+  std::size_t samples = 0;  ///< samples evaluated (reference present, tilt filter converged)
+  /// Samples with a reference left out because the tilt filter had not converged yet; every
+  /// figure (per-sample maximum included) is after convergence.
+  std::size_t excludedBeforeConvergence = 0;
   [[nodiscard]] const HeadingMetrics& of(const std::string& name) const;
 };
 
@@ -59,7 +65,8 @@ struct HeadingComparison {
                                                       const std::vector<std::size_t>& indices,
                                                       double blockS = 1.0);
 
-/// {"methods": {"none": M, ...}, "time_offset_s": x, "time_offset_confidence": c, "samples": n}
+/// {"methods": {"none": M, ...}, "time_offset_s": x, "time_offset_confidence": c, "samples": n,
+///  "excluded_before_convergence": k}
 [[nodiscard]] nlohmann::json toJson(const HeadingComparison& c);
 /// Table 1 (reference against corrected heading per method) and the summary figures, as text.
 [[nodiscard]] std::string formatComparison(const HeadingComparison& c);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/common/input_error.h"
 #include "core/heading/angles.h"
@@ -60,7 +61,19 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
 
   std::vector<heading::Tilt> tilt;
   std::vector<double> ahrsRate;
-  if (haveGyro) {
+  d.converged.assign(n, true);
+  if (haveGyro && (o.tiltFilter || o.tiltSource == TiltSource::kComplementary)) {
+    const heading::TiltTrack track = o.tiltFilter
+                                         ? o.tiltFilter(rec.t, rec.gyr, rec.acc)
+                                         : heading::complementaryTilt(rec.t, rec.gyr, rec.acc,
+                                                                      o.complementary);
+    if (track.tilt.size() != n || track.verticalRateRadS.size() != n || track.converged.size() != n)
+      throw std::logic_error("tilt filter returned a track of the wrong length");
+    tilt = track.tilt;
+    d.converged = track.converged;
+    ahrsRate.resize(n);
+    for (std::size_t i = 0; i < n; ++i) ahrsRate[i] = track.verticalRateRadS[i] * kDegPerRad;
+  } else if (haveGyro) {
     const heading::EkfTrack track = heading::runEkf(rec.t, rec.gyr, rec.acc, field, o.ekf);
     tilt = track.tilt;
     d.filterHeadingDeg = track.headingDeg;
@@ -94,11 +107,22 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
   d.referenceDeg = heading::resampleHeadingDeg(tRef, ref, rec.t, d.alignment.offsetS);
   d.usable.resize(n);
   std::size_t covered = 0;
-  for (std::size_t i = 0; i < n; ++i) covered += (d.usable[i] = std::isfinite(d.referenceDeg[i]));
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool referenced = std::isfinite(d.referenceDeg[i]);
+    d.usable[i] = referenced && d.converged[i];
+    d.unconvergedSamples += referenced && !d.converged[i];
+    covered += referenced;
+  }
   if (covered == 0)
     throw InputError(rec.source, 0,
                      "reference column '" + rec.referenceName +
                          "' never overlaps the AHRS time range after aligning the clocks");
+  if (covered == d.unconvergedSamples)
+    throw InputError(rec.source, 0,
+                     "the tilt filter never converged: the recording (" +
+                         std::to_string(rec.t.back() - rec.t.front()) +
+                         " s) is too short; record at least " +
+                         std::to_string(o.complementary.settleS) + " s");
   return d;
 }
 

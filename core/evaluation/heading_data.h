@@ -1,14 +1,21 @@
 #pragma once
 // From a recording of the AHRS and the reference to aligned heading data: calibrate the field, run
-// the attitude filter (tilt for heading comes from the filter, not from the raw accelerometer,
-// whose step accelerations tilt an estimate by degrees), find the clock offset between the streams
-// from their heading rates, and resample the reference heading onto the AHRS timestamps.
+// a tilt filter (tilt for heading comes from a filter, not from the raw accelerometer, whose step
+// accelerations tilt an estimate by degrees), form the instantaneous tilt-compensated magnetic
+// heading (what the corrections map; never a heading that went through a filter's heading state,
+// which smears a heading-dependent error over the seconds the filter remembers it), find the clock
+// offset between the streams from their heading rates, and resample the reference heading onto the
+// AHRS timestamps.
+//
+// The default tilt source is the complementary filter (gyro and accelerometer only, no forward
+// speed assumed), so the defaults hold for any motion; the EKF presets remain as options.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "core/calibration/calibration.h"
 #include "core/heading/attitude_ekf.h"
+#include "core/heading/complementary_tilt.h"
 #include "core/heading/time_alignment.h"
 #include "core/neural/heading_model.h"
 
@@ -26,10 +33,19 @@ struct HeadingRecording {
   std::vector<double> refHeadingDeg;        ///< reference heading, 0..360 clockwise from north
 };
 
+enum class TiltSource {
+  kComplementary,  ///< complementaryTilt: any motion, no assumed speed (default)
+  kEkf,            ///< the EKF's tilt with `ekf` (presets: --motion walk / handheld)
+};
+
 struct HeadingDataOptions {
-  /// Recordings are processed whole, so the filter runs as a smoother; walking is the paper's case.
+  /// Recordings are processed whole, so the filters run as smoothers.
   HeadingDataOptions() : ekf(heading::EkfOptions::walking()) { ekf.smooth = true; }
-  heading::EkfOptions ekf;
+  TiltSource tiltSource = TiltSource::kComplementary;
+  heading::ComplementaryTiltOptions complementary;
+  /// When set, replaces tiltSource (another filter behind the same interface).
+  heading::TiltFilterFn tiltFilter;
+  heading::EkfOptions ekf;  ///< for TiltSource::kEkf
   heading::AlignmentOptions alignment;
   bool alignTime = true;  ///< false: use fixedOffsetS
   double fixedOffsetS = 0.0;
@@ -41,8 +57,10 @@ struct HeadingData {
   std::vector<double> referenceDeg;        ///< aligned; NaN where the reference has no value
   std::vector<double> magneticHeadingDeg;  ///< tilt-compensated, calibrated, + declination
   std::vector<neural::HeadingInput> inputs;
-  std::vector<double> filterHeadingDeg;  ///< the EKF's own heading (empty without gyro)
-  std::vector<bool> usable;              ///< reference present
+  std::vector<double> filterHeadingDeg;  ///< the EKF's own heading (EKF tilt source only)
+  std::vector<bool> converged;           ///< the tilt filter had settled (true without gyro)
+  std::vector<bool> usable;              ///< reference present and tilt converged
+  std::size_t unconvergedSamples = 0;    ///< samples with a reference left out as not converged
   heading::AlignmentResult alignment;
 };
 

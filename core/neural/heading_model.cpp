@@ -49,17 +49,65 @@ Eigen::MatrixXd HeadingModel::targets(const std::vector<double>& deg) const {
   return t;
 }
 
+double HeadingModel::baseDeg(double magneticHeadingDeg) const {
+  if (base_.empty()) return 0.0;
+  const double h = magneticHeadingDeg * kRadPerDeg;
+  double s = base_[0];
+  for (std::size_t k = 1; 2 * k < base_.size(); ++k)
+    s += base_[2 * k - 1] * std::sin(double(k) * h) + base_[2 * k] * std::cos(double(k) * h);
+  return s;
+}
+
+double HeadingModel::networkDeg(const Eigen::MatrixXd& y, long c) const {
+  return output_ == CorrectionOutput::kAngle ? y(0, c) * outputScale_
+                                             : std::atan2(y(0, c), y(1, c)) * kDegPerRad;
+}
+
+void HeadingModel::zeroOutputLayer() {
+  const std::vector<int>& sizes = net_.sizes();
+  const long last = long(sizes.back()) * long(sizes[sizes.size() - 2] + 1);  // weights and bias
+  Eigen::VectorXd p = net_.parameters();
+  p.tail(last).setZero();
+  net_.setParameters(p);
+}
+
+namespace {
+
+// Mean squared error (deg^2) of corrections against targets.
+double meanSquaredDeg(const std::vector<double>& correction, const std::vector<double>& target) {
+  double s = 0;
+  for (std::size_t i = 0; i < target.size(); ++i) {
+    const double e = heading::wrap180(correction[i] - target[i]);
+    s += e * e;
+  }
+  return target.empty() ? 0.0 : s / double(target.size());
+}
+
+}  // namespace
+
 HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
                                  const std::vector<double>& targetDeg,
                                  const std::vector<HeadingInput>& valIn,
                                  const std::vector<double>& valTargetDeg,
-                                 const HeadingModelOptions& options, TrainReport* report) {
+                                 const HeadingModelOptions& options, TrainReport* report,
+                                 const std::vector<double>& baseFourier) {
   if (in.empty() || in.size() != targetDeg.size())
     throw std::invalid_argument("heading model: no training samples or target count mismatch");
+  if (!baseFourier.empty() && baseFourier.size() % 2 == 0)
+    throw std::invalid_argument("heading model: a Fourier first stage has 1 + 2k coefficients");
   HeadingModel m;
   m.useTilt_ = options.useTilt;
   m.useField_ = options.useField;
   m.output_ = options.output;
+  m.base_ = baseFourier;
+  auto residual = [&m](const std::vector<HeadingInput>& x, const std::vector<double>& t) {
+    std::vector<double> r(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+      r[i] = heading::wrap180(t[i] - m.baseDeg(x[i].magneticHeadingDeg));
+    return r;
+  };
+  const std::vector<double> fitTarget = residual(in, targetDeg);
+  const std::vector<double> valTarget = residual(valIn, valTargetDeg);
   // Standardise with training statistics; sin/cos stay as they are (already unit scale).
   const Eigen::MatrixXd raw = m.featureMatrix(in);
   m.mean_ = raw.rowwise().mean();
@@ -69,8 +117,8 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
   for (long i = 0; i < m.std_.size(); ++i)
     if (!(m.std_[i] > 1e-9)) m.std_[i] = 1.0;
   double var = 0;
-  for (double d : targetDeg) var += d * d;
-  m.outputScale_ = std::max(std::sqrt(var / double(targetDeg.size())), 1e-3);
+  for (double d : fitTarget) var += d * d;
+  m.outputScale_ = std::max(std::sqrt(var / double(fitTarget.size())), 1e-3);
 
   std::vector<int> sizes{int(m.inputNames().size())};
   sizes.insert(sizes.end(), options.hidden.begin(), options.hidden.end());
@@ -78,9 +126,22 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
   std::vector<Activation> acts(options.hidden.size(), options.hiddenActivation);
   acts.push_back(Activation::kLinear);
   m.net_ = Mlp(sizes, acts, options.seed);
-  const TrainReport r =
-      neural::train(m.net_, m.featureMatrix(in), m.targets(targetDeg), m.featureMatrix(valIn),
-                    m.targets(valTargetDeg), options.training);
+  TrainReport r = neural::train(m.net_, m.featureMatrix(in), m.targets(fitTarget),
+                                m.featureMatrix(valIn), m.targets(valTarget), options.training);
+  if (!m.base_.empty()) {
+    // Keep the residual only where it helps on the data that judges it.
+    const bool haveVal = !valIn.empty();
+    const auto& judgeIn = haveVal ? valIn : in;
+    const auto& judgeTarget = haveVal ? valTarget : fitTarget;
+    const Eigen::MatrixXd y = m.net_.forward(m.featureMatrix(judgeIn));
+    std::vector<double> net(judgeIn.size());
+    for (std::size_t i = 0; i < net.size(); ++i) net[i] = m.networkDeg(y, long(i));
+    if (meanSquaredDeg(net, judgeTarget) >=
+        meanSquaredDeg(std::vector<double>(judgeTarget.size(), 0.0), judgeTarget)) {
+      m.zeroOutputLayer();
+      r.stopReason += "; residual dropped (no better than the Fourier first stage)";
+    }
+  }
   if (report) *report = r;
   return m;
 }
@@ -94,9 +155,7 @@ std::vector<double> HeadingModel::correctionDeg(const std::vector<HeadingInput>&
   const Eigen::MatrixXd y = net_.forward(featureMatrix(in));
   std::vector<double> out(in.size());
   for (std::size_t i = 0; i < in.size(); ++i)
-    out[i] = output_ == CorrectionOutput::kAngle
-                 ? y(0, long(i)) * outputScale_
-                 : std::atan2(y(0, long(i)), y(1, long(i))) * kDegPerRad;
+    out[i] = baseDeg(in[i].magneticHeadingDeg) + networkDeg(y, long(i));
   return out;
 }
 
@@ -109,7 +168,13 @@ nlohmann::json HeadingModel::toJson() const {
   j["output"] = output_ == CorrectionOutput::kAngle ? "correction_deg" : "correction_sin_cos";
   j["output_scale_deg"] = outputScale_;
   j["network"] = net_.toJson();
-  j["corrected_heading"] = "wrap360(magnetic_heading + correction)";
+  if (base_.empty()) {
+    j["corrected_heading"] = "wrap360(magnetic_heading + correction)";
+  } else {
+    j["base_fourier"] = base_;
+    j["corrected_heading"] =
+        "wrap360(magnetic_heading + base_fourier(magnetic_heading) + correction)";
+  }
   return j;
 }
 
@@ -137,6 +202,11 @@ HeadingModel HeadingModel::fromJson(const nlohmann::json& j) {
   m.mean_ = Eigen::Map<const Eigen::VectorXd>(mean.data(), long(mean.size()));
   m.std_ = Eigen::Map<const Eigen::VectorXd>(sd.data(), long(sd.size()));
   m.outputScale_ = j.value("output_scale_deg", 1.0);
+  if (j.contains("base_fourier")) {
+    m.base_ = j.at("base_fourier").get<std::vector<double>>();
+    if (m.base_.size() % 2 == 0)
+      throw std::invalid_argument("heading model: base_fourier needs 1 + 2k coefficients");
+  }
   m.net_ = Mlp::fromJson(j.at("network"));
   if (m.net_.inputs() != int(names.size()) ||
       m.net_.outputs() != (m.output_ == CorrectionOutput::kAngle ? 1 : 2))
@@ -164,6 +234,16 @@ DeviceArray HeadingModel::toDeviceArray() const {
       {"network", {{"offset", 2 * n + 1}, {"count", p.size()}, {"shape", net}}},
       {"output", output_ == CorrectionOutput::kAngle ? "correction_deg" : "correction_sin_cos"},
       {"feature", "(raw - input_mean) / input_std; raw = sin h, cos h, roll, pitch (rad), field"}};
+  if (!base_.empty()) {
+    const long offset = long(d.values.size());
+    for (double c : base_) d.values.push_back(float(c));
+    d.layout["count"] = d.values.size();
+    d.layout["base_fourier"] = {
+        {"offset", offset},
+        {"count", base_.size()},
+        {"form", "A + sum_k B_k sin(k h) + C_k cos(k h); coefficients A, B_1, C_1, ..."}};
+    d.layout["corrected_heading"] = "magnetic_heading + base_fourier(h) + network output";
+  }
   return d;
 }
 

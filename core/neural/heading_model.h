@@ -46,34 +46,47 @@ class HeadingModel {
 
   /// Trains on samples and their target corrections (deg, reference minus magnetic heading,
   /// wrapped); validation data drives early stopping. Throws std::invalid_argument on empty data.
+  /// `baseFourier` (A, B_1, C_1, ..., B_k, C_k of a Fourier series in the magnetic heading, may be
+  /// empty): the model's correction is that series plus the network, which learns the residual.
+  /// When the trained residual does not lower the validation error (training error without
+  /// validation data) below the series alone, the network's output is zeroed and the report says
+  /// so: the model is then never worse than its first stage on the data that judged it.
   static HeadingModel train(const std::vector<HeadingInput>& in,
                             const std::vector<double>& targetDeg,
                             const std::vector<HeadingInput>& valIn,
                             const std::vector<double>& valTargetDeg,
-                            const HeadingModelOptions& options, TrainReport* report = nullptr);
+                            const HeadingModelOptions& options, TrainReport* report = nullptr,
+                            const std::vector<double>& baseFourier = {});
 
   [[nodiscard]] bool empty() const { return net_.parameterCount() == 0; }
   [[nodiscard]] double correctionDeg(const HeadingInput& in) const;
   [[nodiscard]] std::vector<double> correctionDeg(const std::vector<HeadingInput>& in) const;
   [[nodiscard]] const Mlp& network() const { return net_; }
   [[nodiscard]] std::vector<std::string> inputNames() const;
+  /// Coefficients of the first-stage Fourier series (empty: the network alone).
+  [[nodiscard]] const std::vector<double>& baseFourier() const { return base_; }
 
   [[nodiscard]] nlohmann::json toJson() const;
   /// Throws std::invalid_argument naming what is missing or inconsistent.
   [[nodiscard]] static HeadingModel fromJson(const nlohmann::json& j);
-  /// Layout: input_mean[n], input_std[n], output_scale, then the network parameters in Mlp order.
+  /// Layout: input_mean[n], input_std[n], output_scale, the network parameters in Mlp order, then
+  /// the first-stage Fourier coefficients (none without a first stage).
   [[nodiscard]] DeviceArray toDeviceArray() const;
 
  private:
   [[nodiscard]] Eigen::VectorXd features(const HeadingInput& in) const;
   [[nodiscard]] Eigen::MatrixXd featureMatrix(const std::vector<HeadingInput>& in) const;
   [[nodiscard]] Eigen::MatrixXd targets(const std::vector<double>& deg) const;
+  [[nodiscard]] double baseDeg(double magneticHeadingDeg) const;
+  void zeroOutputLayer();  ///< network output 0: the model is its first stage alone
+  [[nodiscard]] double networkDeg(const Eigen::MatrixXd& y, long column) const;
 
   bool useTilt_ = true;
   bool useField_ = false;
   CorrectionOutput output_ = CorrectionOutput::kAngle;
   Eigen::VectorXd mean_, std_;  ///< standardisation of the raw features
   double outputScale_ = 1.0;    ///< deg per network output unit (angle output)
+  std::vector<double> base_;    ///< first-stage Fourier series; empty: none
   Mlp net_;
 };
 

@@ -33,7 +33,8 @@ HeadingScenario synthesize(const std::vector<double>& t,
                            const std::vector<Eigen::Quaterniond>& attitude,
                            const std::vector<Eigen::Vector3d>& linearAccNed,
                            const HeadingDisturbance& disturbance, const SensorNoise& noise,
-                           double lagS, std::uint64_t seed) {
+                           double lagS, std::uint64_t seed,
+                           const std::vector<double>& disturbanceScale) {
   using heading::kDegPerRad;
   using heading::kRadPerDeg;
   HeadingScenario s;
@@ -75,7 +76,8 @@ HeadingScenario synthesize(const std::vector<double>& t,
     const Eigen::Vector3d lin = linearAccNed.empty() ? Eigen::Vector3d::Zero() : linearAccNed[i];
     s.acc.push_back(rt * (lin - gravityNed) + noiseVec(noise.accNoise));
     const Eigen::Vector3d body = rt * fieldNed;
-    const Eigen::Vector3d disturbed = body + disturbance(body);
+    const double scale = disturbanceScale.empty() ? 1.0 : disturbanceScale[i];
+    const Eigen::Vector3d disturbed = body + scale * disturbance(body);
     s.mag.push_back(unitInverse * disturbed + s.calibration.hardIron + noiseVec(noise.magNoise));
   }
   // Reference: the true heading lagS earlier, interpolated along the unwrapped track.

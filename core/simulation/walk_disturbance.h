@@ -58,11 +58,14 @@ struct SensorNoise {
 /// world-frame linear accelerations `linearAccNed` (may be empty): gyro from consecutive attitudes,
 /// specific force, a raw field through the disturbance and the unit's calibration, and a reference
 /// heading lagging by lagS. trueHeadingAt(t) gives the body heading at any time for the lag.
+/// `disturbanceScale` (empty = 1 everywhere) scales the disturbance per sample, e.g. a soft iron
+/// whose permeability drifts with temperature.
 [[nodiscard]] HeadingScenario synthesize(const std::vector<double>& t,
                                          const std::vector<Eigen::Quaterniond>& attitude,
                                          const std::vector<Eigen::Vector3d>& linearAccNed,
                                          const HeadingDisturbance& disturbance,
-                                         const SensorNoise& noise, double lagS, std::uint64_t seed);
+                                         const SensorNoise& noise, double lagS, std::uint64_t seed,
+                                         const std::vector<double>& disturbanceScale = {});
 
 /// A plausible unit calibration (hard iron and a symmetric soft iron) for the scenarios.
 [[nodiscard]] Calibration scenarioCalibration();

@@ -65,7 +65,7 @@ MAGCAL_REGISTER_COMMAND(Command{
     "evaluate", "Table 1 and heading accuracy of every correction method on a recording",
     "usage: magcal evaluate INPUT.csv --calibration CAL.json [--model MODEL.json] [--json]\n"
     "  more: [--reference-column NAME] [--frame frd|flu] [--reference-frame enu|ned|nwu] [--motion "
-    "walk|handheld]\n"
+    "any|walk|handheld]\n"
     "  Every sample is held out (the models were trained elsewhere); the deviation table and\n"
     "  Fourier baselines are the ones MODEL.json stores. Figures on 1 s block means and per "
     "sample.",

@@ -29,13 +29,16 @@ HeadingInput loadHeadingInput(const Arguments& args) {
     throw UsageError("option --reference-frame: expected enu, ned or nwu");
   }
   evaluation::HeadingDataOptions options;
-  // The filter's motion model: a walker (the paper's protocol, 5 km/h) or a unit turned in place.
-  const std::string motion = args.value("--motion", "walk");
-  if (motion == "handheld")
-    options.ekf = heading::EkfOptions{};
-  else if (motion != "walk")
-    throw UsageError("option --motion: expected walk or handheld");
-  options.ekf.smooth = true;
+  // Tilt source. "any" (default): the complementary tilt filter, no motion assumed. The EKF
+  // presets remain as options: a walker at the paper's 5 km/h, or a unit turned in place.
+  const std::string motion = args.value("--motion", "any");
+  if (motion == "walk" || motion == "handheld") {
+    options.tiltSource = evaluation::TiltSource::kEkf;
+    options.ekf = motion == "walk" ? heading::EkfOptions::walking() : heading::EkfOptions{};
+    options.ekf.smooth = true;
+  } else if (motion != "any") {
+    throw UsageError("option --motion: expected any, walk or handheld");
+  }
   // Calibration first: a bad calibration file is reported before a long read of the input.
   const io::CalibrationFile cal = io::readCalibrationFile(in.calibrationPath);
   in.calibrationHeadingModel = cal.headingModel;

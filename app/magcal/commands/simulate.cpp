@@ -106,14 +106,18 @@ int simulateHeading(const SimulateRequest& r) {
 }
 
 const std::map<std::string, std::function<int(const SimulateRequest&)>>& scenarios() {
-  static const std::map<std::string, std::function<int(const SimulateRequest&)>> table = {
-      {"tumble", simulateCalibration},
-      {"tilt30", simulateCalibration},
-      {"planar", simulateCalibration},
-      {"walk", simulateHeading},  // heading scenarios: simulate_heading.cpp
-      {"walk-linear", simulateHeading},
-      {"turntable", simulateHeading},
-  };
+  static const std::map<std::string, std::function<int(const SimulateRequest&)>> table = [] {
+    std::map<std::string, std::function<int(const SimulateRequest&)>> t = {
+        {"tumble", simulateCalibration},
+        {"tilt30", simulateCalibration},
+        {"planar", simulateCalibration},
+        {"walk", simulateHeading},  // heading scenarios: simulate_heading.cpp
+        {"walk-linear", simulateHeading},
+        {"turntable", simulateHeading},
+    };
+    for (const std::string& name : familyScenarioNames()) t[name] = simulateHeading;
+    return t;
+  }();
   return table;
 }
 

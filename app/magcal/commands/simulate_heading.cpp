@@ -6,6 +6,7 @@
 
 #include "app/magcal/command_registry.h"
 #include "core/io/atomic_write.h"
+#include "core/simulation/motion_family.h"
 #include "core/simulation/turntable_scenario.h"
 #include "core/simulation/walk_scenario.h"
 
@@ -14,7 +15,27 @@ namespace {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+constexpr const char* kFamilyPrefix = "family-";
+
+const char* softIronName(sim::SoftIronKind k) {
+  switch (k) {
+    case sim::SoftIronKind::kLinear:
+      return "linear soft iron";
+    case sim::SoftIronKind::kSaturating:
+      return "saturating soft-iron piece";
+    case sim::SoftIronKind::kTemperatureDrift:
+      return "linear soft iron drifting with temperature";
+  }
+  return "";
+}
+
 }  // namespace
+
+std::vector<std::string> familyScenarioNames() {
+  std::vector<std::string> names;
+  for (const sim::FamilyMember& m : sim::motionFamily()) names.push_back(kFamilyPrefix + m.name);
+  return names;
+}
 
 int simulateHeadingScenario(const Arguments& args, const std::string& scenario,
                             const std::string& dataPath, const std::string& truthPath) {
@@ -27,7 +48,33 @@ int simulateHeadingScenario(const Arguments& args, const std::string& scenario,
   noise.dipDeg = args.number("--dip", 60.0);
   sim::HeadingScenario s;
   nlohmann::json settings;
-  if (scenario == "turntable") {
+  std::string disturbance =
+      scenario == "walk-linear" ? "linear soft iron" : "saturating soft-iron piece";
+  if (scenario.rfind(kFamilyPrefix, 0) == 0) {
+    const sim::FamilyMember& member =
+        sim::familyMember(scenario.substr(std::string(kFamilyPrefix).size()));
+    const double duration = args.number("--duration", 600.0);
+    if (duration < 20 || duration > 36000) throw UsageError("option --duration: 20 to 36000 s");
+    const sim::FamilyScenario f = sim::simulateFamilyMember(member, std::uint64_t(seed), duration, 50.0, noise);
+    s = f.scenario;
+    noise.refHeadingNoiseDeg = f.draw.refNoiseDeg;
+    disturbance = softIronName(member.softIron);
+    const sim::FamilyDraw& d = f.draw;
+    settings = {{"member", member.name},
+                {"description", member.description},
+                {"duration_s", duration},
+                {"rate_hz", 50.0},
+                {"speed_mps", d.speedMps},
+                {"step_hz", d.stepHz},
+                {"bounce_mps2", d.bounceMps2},
+                {"surge_mps2", d.surgeMps2},
+                {"sway_deg", d.swayDeg},
+                {"sway_hz", d.swayHz},
+                {"sway_m", d.swayM},
+                {"temperature_rise_c", d.temperatureRiseC},
+                {"mount_roll_deg", d.mountRollDeg},
+                {"mount_pitch_deg", d.mountPitchDeg}};
+  } else if (scenario == "turntable") {
     sim::TurntableOptions o;
     o.noise = noise;
     o.seed = std::uint64_t(seed);
@@ -71,8 +118,7 @@ int simulateHeadingScenario(const Arguments& args, const std::string& scenario,
       {"ref_heading_noise_deg", noise.refHeadingNoiseDeg},
       {"field_strength_uT", noise.fieldStrength},
       {"dip_deg", noise.dipDeg},
-      {"disturbance",
-       scenario == "walk-linear" ? "linear soft iron" : "saturating soft-iron piece"},
+      {"disturbance", disturbance},
       {"settings", settings},
       {"calibration",
        {{"hard_iron", vec(s.calibration.hardIron)},

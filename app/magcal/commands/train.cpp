@@ -106,7 +106,7 @@ MAGCAL_REGISTER_COMMAND(Command{
     "usage: magcal train INPUT.csv --calibration CAL.json -o MODEL.json\n"
     "                    [--reference-column NAME] [--hidden 10[,N...]] [--trainer lm|adam]\n"
     "                    [--seed S] [--json]\n"
-    "  more: [--frame frd|flu] [--reference-frame enu|ned|nwu] [--motion walk|handheld] "
+    "  more: [--frame frd|flu] [--reference-frame enu|ned|nwu] [--motion any|walk|handheld] "
     "[--no-tilt] [--field-inputs]\n"
     "        [--fourier-order 6] [--max-epochs 200] [--weight-decay 1e-5]\n"
     "  INPUT.csv: t, mag_x..z, acc_x..z, optional gyr_x..z (rad/s), and ref_heading_deg (deg,\n"
