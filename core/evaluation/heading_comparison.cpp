@@ -53,11 +53,13 @@ HeadingModels trainHeadingModels(const HeadingData& data, const neural::TimeSpli
   HeadingModels m;
   m.deviationTable = FourierCorrection::deviationTable(h, target);
   m.fourier = FourierCorrection::fit(h, target, o.fourierOrder, o.fourierRidge);
-  // The network learns what the Fourier series leaves (tilt dependence, sharper harmonics), so it
-  // starts from the baseline instead of having to rediscover it from random weights.
-  m.network = neural::HeadingModel::train(in, target, valIn, valTarget, o.network, &m.report,
-                                          o.networkOnFourier ? m.fourier.coefficients()
-                                                             : std::vector<double>{});
+  // The network learns what the deviation table leaves (tilt dependence, higher harmonics), so it
+  // starts from the classic correction instead of rediscovering it from random weights. The table
+  // (5 coefficients) rather than the order-6 series: on held-out seeds of the motion family the
+  // series also fits heading-correlated tilt errors of its own recording, the table less so.
+  m.network = neural::HeadingModel::train(
+      in, target, valIn, valTarget, o.network, &m.report,
+      o.networkOnDeviationTable ? m.deviationTable.coefficients() : std::vector<double>{});
   return m;
 }
 
@@ -88,8 +90,8 @@ HeadingComparison compareHeadingMethods(const HeadingData& d, const HeadingModel
   std::vector<std::size_t> kept;  // reference present and tilt converged
   for (std::size_t i : indices) {
     if (d.usable[i]) kept.push_back(i);
-    c.excludedBeforeConvergence += !d.converged.empty() && !d.converged[i] &&
-                                   std::isfinite(d.referenceDeg[i]);
+    c.excludedBeforeConvergence +=
+        !d.converged.empty() && !d.converged[i] && std::isfinite(d.referenceDeg[i]);
   }
   c.samples = kept.size();
   std::vector<std::string> names{"none", "deviation_table", "fourier"};

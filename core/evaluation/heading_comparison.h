@@ -18,9 +18,10 @@ struct ComparisonOptions {
   int fourierOrder = 6;
   double fourierRidge = 1e-4;
   neural::HeadingModelOptions network;
-  /// The network learns the residual of the Fourier series (its first stage) instead of the whole
-  /// correction; it falls back to the series alone when the residual does not help on validation.
-  bool networkOnFourier = true;
+  /// The network learns the residual of the deviation table (its first stage) instead of the
+  /// whole correction; it falls back to the table alone when the residual does not help on the
+  /// validation blocks.
+  bool networkOnDeviationTable = true;
   neural::SplitOptions split;
   double blockS = 1.0;  ///< block length of the headline figures
 };

@@ -63,10 +63,9 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
   std::vector<double> ahrsRate;
   d.converged.assign(n, true);
   if (haveGyro && (o.tiltFilter || o.tiltSource == TiltSource::kComplementary)) {
-    const heading::TiltTrack track = o.tiltFilter
-                                         ? o.tiltFilter(rec.t, rec.gyr, rec.acc)
-                                         : heading::complementaryTilt(rec.t, rec.gyr, rec.acc,
-                                                                      o.complementary);
+    const heading::TiltTrack track =
+        o.tiltFilter ? o.tiltFilter(rec.t, rec.gyr, rec.acc)
+                     : heading::complementaryTilt(rec.t, rec.gyr, rec.acc, o.complementary);
     if (track.tilt.size() != n || track.verticalRateRadS.size() != n || track.converged.size() != n)
       throw std::logic_error("tilt filter returned a track of the wrong length");
     tilt = track.tilt;

@@ -45,7 +45,8 @@ Gains piGains(double timeConstantS) {
 // Accelerometer weight from the net heading change over a window: a turn lowers it, an
 // oscillating hand (whose yaw swings back) does not modulate it at its own rhythm. `centred`:
 // window centred on the sample (offline); otherwise the window ending at it (real time).
-std::vector<double> turnWeights(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+std::vector<double> turnWeights(const std::vector<double>& t,
+                                const std::vector<Eigen::Vector3d>& gyr,
                                 const std::vector<Eigen::Vector3d>& acc,
                                 const ComplementaryTiltOptions& o, bool centred) {
   const std::size_t n = t.size();
@@ -57,7 +58,8 @@ std::vector<double> turnWeights(const std::vector<double>& t, const std::vector<
   for (std::size_t i = 0; i < n; ++i) {
     while (hi < n && t[hi] <= t[i] + 0.5 * kInitialWindowS) sum += acc[hi++];
     while (t[lo] < t[i] - 0.5 * kInitialWindowS) sum -= acc[lo++];
-    const Eigen::Vector3d down = sum.norm() > 0 ? Eigen::Vector3d(-sum.normalized()) : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d down =
+        sum.norm() > 0 ? Eigen::Vector3d(-sum.normalized()) : Eigen::Vector3d::UnitZ();
     const double dt = i == 0 ? 0.0 : t[i] - t[i - 1];
     psi[i] = (i == 0 ? 0.0 : psi[i - 1]) + (dt > 0 && dt < kMaxStepS ? gyr[i].dot(down) * dt : 0.0);
   }

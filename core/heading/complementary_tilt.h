@@ -33,16 +33,17 @@ struct TiltTrack {
 
 /// A tilt source: times (s, ascending), gyro (rad/s, rate over the interval ending at the sample)
 /// and specific force (m/s^2), all body FRD, one output per sample.
-using TiltFilterFn = std::function<TiltTrack(const std::vector<double>& t,
-                                             const std::vector<Eigen::Vector3d>& gyr,
-                                             const std::vector<Eigen::Vector3d>& acc)>;
+using TiltFilterFn =
+    std::function<TiltTrack(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                            const std::vector<Eigen::Vector3d>& acc)>;
 
 struct ComplementaryTiltOptions {
   /// s: accelerometer correction time constant. Attenuates step accelerations (>= 1.3 Hz) by
   /// 1 / (2 pi f tau) >= 24 per pass; longer would let a gyro bias error grow before it is learned.
   double timeConstantS = 3.0;
-  /// rad/s of smoothed vertical rate where the accelerometer weight has halved (w = 1/(1+(r/r0)^2)):
-  /// 3 deg/s. At 2 m/s that rate carries 0.1 m/s^2 centripetal acceleration (0.6 deg of tilt).
+  /// rad/s of smoothed vertical rate where the accelerometer weight has halved (w =
+  /// 1/(1+(r/r0)^2)): 3 deg/s. At 2 m/s that rate carries 0.1 m/s^2 centripetal acceleration (0.6
+  /// deg of tilt).
   double turnRateRadS = 0.05;
   /// s: the turn rate is the net heading change over this window (centred offline, trailing in
   /// real time), so a hand's yaw swing, which comes back, does not gate the accelerometer at the

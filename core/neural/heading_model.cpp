@@ -139,7 +139,7 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
     if (meanSquaredDeg(net, judgeTarget) >=
         meanSquaredDeg(std::vector<double>(judgeTarget.size(), 0.0), judgeTarget)) {
       m.zeroOutputLayer();
-      r.stopReason += "; residual dropped (no better than the Fourier first stage)";
+      r.stopReason += "; residual dropped (no better than the first stage alone)";
     }
   }
   if (report) *report = r;

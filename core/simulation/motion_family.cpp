@@ -18,10 +18,10 @@ using heading::kRadPerDeg;
 constexpr double kWalkerAccelerationMps2 = 0.8;  ///< how fast a walker starts and stops
 constexpr double kWanderDegS = 1.0;              ///< sigma of the heading drift between turns
 constexpr double kWanderRelaxS = 3.0;
-constexpr double kWarmUpS = 120.0;            ///< time constant of the temperature rise
+constexpr double kWarmUpS = 120.0;             ///< time constant of the temperature rise
 constexpr double kVehicleVibrationMps2 = 0.2;  ///< road vibration, per axis and sample
-constexpr double kRoadTiltDeg = 2.0;          ///< slow pitch and roll of the road
-constexpr Range kPaceChangeS{15.0, 30.0};     ///< time between changes of pace (varying members)
+constexpr double kRoadTiltDeg = 2.0;           ///< slow pitch and roll of the road
+constexpr Range kPaceChangeS{15.0, 30.0};      ///< time between changes of pace (varying members)
 /// m/s below which a walker's steps fade out (shuffling at the start of a stop).
 constexpr double kFullStrideMps = 0.3;
 
@@ -36,8 +36,8 @@ FamilyMember walker(std::string name, std::string description, Range speed) {
 std::vector<FamilyMember> buildFamily() {
   std::vector<FamilyMember> f;
   {
-    FamilyMember m = walker("spot-turns", "turning on the spot, stepping only while turning",
-                            {0.0, 0.0});
+    FamilyMember m =
+        walker("spot-turns", "turning on the spot, stepping only while turning", {0.0, 0.0});
     m.stepsOnlyInTurns = true;
     m.stepHz = {1.3, 2.0};
     m.bounceMps2 = {0.3, 0.8};
@@ -46,8 +46,8 @@ std::vector<FamilyMember> buildFamily() {
     f.push_back(m);
   }
   {
-    FamilyMember m = walker("walk-turns", "turning while walking (centripetal acceleration)",
-                            {1.0, 1.6});
+    FamilyMember m =
+        walker("walk-turns", "turning while walking (centripetal acceleration)", {1.0, 1.6});
     m.stepHz = {1.6, 2.0};
     m.bounceMps2 = {0.8, 1.5};
     m.surgeMps2 = {0.4, 0.8};
@@ -80,8 +80,8 @@ std::vector<FamilyMember> buildFamily() {
     f.push_back(m);
   }
   {
-    FamilyMember m = walker("mixed-linear", "any speed 0-2 m/s with stops, linear soft iron",
-                            {0.0, 2.0});
+    FamilyMember m =
+        walker("mixed-linear", "any speed 0-2 m/s with stops, linear soft iron", {0.0, 2.0});
     m.stopEveryS = {15.0, 40.0};
     m.stopS = {2.0, 6.0};
     m.varyingPace = true;
@@ -90,8 +90,8 @@ std::vector<FamilyMember> buildFamily() {
     f.push_back(m);
   }
   {
-    FamilyMember m = walker("warming", "walk while the soft iron drifts with temperature",
-                            {0.8, 1.4});
+    FamilyMember m =
+        walker("warming", "walk while the soft iron drifts with temperature", {0.8, 1.4});
     m.softIron = SoftIronKind::kTemperatureDrift;
     m.disturbance.kind = HeadingDisturbance::Kind::kLinear;
     m.driftPerDegC = 0.005;  // 0.5 %/C of the residual soft iron
@@ -99,8 +99,8 @@ std::vector<FamilyMember> buildFamily() {
     f.push_back(m);
   }
   {
-    FamilyMember m = walker("slow-turns-strong", "slow turns, strongly saturating soft iron",
-                            {0.5, 1.0});
+    FamilyMember m =
+        walker("slow-turns-strong", "slow turns, strongly saturating soft iron", {0.5, 1.0});
     m.turnS = {2.0, 3.0};
     m.disturbance.maxField = 6.0;
     m.disturbance.saturation = 10.0;
@@ -138,7 +138,8 @@ class SpeedProfile {
   }
   // Advances to time t by dt; returns dv/dt.
   double step(double t, double dt) {
-    if (t >= nextStop_) stopUntil_ = t + draw(m_.stopS), nextStop_ = stopUntil_ + draw(m_.stopEveryS);
+    if (t >= nextStop_)
+      stopUntil_ = t + draw(m_.stopS), nextStop_ = stopUntil_ + draw(m_.stopEveryS);
     if (m_.vehicle && t >= nextChange_) {
       target_ = uniform() < 0.2 ? 0.0 : draw(m_.speedMps);
       acceleration_ = draw(m_.accelerationMps2);
@@ -207,9 +208,8 @@ FamilyScenario simulateFamilyMember(const FamilyMember& m, std::uint64_t seed, d
   d.mountPitchDeg = draw({-4.0, 4.0});
   const double stepTiltDeg = draw({0.5, 1.5});
   const double slowTiltDeg = m.vehicle ? kRoadTiltDeg : draw({3.0, 8.0});
-  const double phases[6] = {2 * kPi * uniform(rng), 2 * kPi * uniform(rng),
-                            2 * kPi * uniform(rng), 2 * kPi * uniform(rng),
-                            2 * kPi * uniform(rng), 2 * kPi * uniform(rng)};
+  const double phases[6] = {2 * kPi * uniform(rng), 2 * kPi * uniform(rng), 2 * kPi * uniform(rng),
+                            2 * kPi * uniform(rng), 2 * kPi * uniform(rng), 2 * kPi * uniform(rng)};
 
   SpeedProfile speed(m, d.speedMps, rng);
   std::vector<double> t(n), scale(n, 1.0);
@@ -251,8 +251,7 @@ FamilyScenario simulateFamilyMember(const FamilyMember& m, std::uint64_t seed, d
     const double roll = d.mountRollDeg + slowTiltDeg * std::sin(2 * kPi * ti / 37.0 + phases[0]) +
                         d.swayDeg * std::sin(sway + phases[1]) +
                         stepTiltDeg * gait * std::sin(0.5 * stepPhase);
-    const double pitch = d.mountPitchDeg +
-                         slowTiltDeg * std::sin(2 * kPi * ti / 23.0 + phases[2]) +
+    const double pitch = d.mountPitchDeg + slowTiltDeg * std::sin(2 * kPi * ti / 23.0 + phases[2]) +
                          0.7 * d.swayDeg * std::sin(0.77 * sway + phases[3]) +
                          stepTiltDeg * gait * std::sin(stepPhase + 1.0);
     const double bodyYaw = yaw + 0.5 * d.swayDeg * kRadPerDeg * std::sin(0.6 * sway + phases[4]);
@@ -260,8 +259,8 @@ FamilyScenario simulateFamilyMember(const FamilyMember& m, std::uint64_t seed, d
 
     // World-frame acceleration of the unit: steps (vertical bounce, fore-aft surge, sideways at
     // half the step rate), speed changes, the hand's sideways swing, and v x heading rate.
-    const Eigen::Vector3d forward(std::cos(yaw), std::sin(yaw), 0), right(-std::sin(yaw),
-                                                                          std::cos(yaw), 0);
+    const Eigen::Vector3d forward(std::cos(yaw), std::sin(yaw), 0),
+        right(-std::sin(yaw), std::cos(yaw), 0);
     const double swing = 2 * kPi * d.swayHz;
     acc[i] = Eigen::Vector3d(0, 0, gait * d.bounceMps2 * std::sin(stepPhase)) +
              forward * (dvdt + gait * d.surgeMps2 * std::sin(stepPhase + 0.7)) +

@@ -25,7 +25,7 @@ struct FamilyMember {
   std::string name;
   std::string description;
   bool vehicle = false;
-  bool varyingPace = false;  ///< the pace changes within a recording (within speedMps)
+  bool varyingPace = false;    ///< the pace changes within a recording (within speedMps)
   Range speedMps;              ///< walking speed (vehicle: cruise speeds chosen between)
   Range stepHz{1.3, 2.4};      ///< step frequency
   Range bounceMps2{0.3, 2.5};  ///< vertical step acceleration amplitude
@@ -44,8 +44,8 @@ struct FamilyMember {
   Range refNoiseDeg{0.1, 0.4};
   SoftIronKind softIron = SoftIronKind::kSaturating;
   HeadingDisturbance disturbance;
-  double driftPerDegC = 0.0;        ///< kTemperatureDrift: relative change of the soft iron per C
-  Range temperatureRiseC{0.0, 0.0}; ///< warm-up over the recording (exponential, 120 s)
+  double driftPerDegC = 0.0;         ///< kTemperatureDrift: relative change of the soft iron per C
+  Range temperatureRiseC{0.0, 0.0};  ///< warm-up over the recording (exponential, 120 s)
 };
 
 /// What one seed drew (reported beside the recording).

@@ -1,7 +1,8 @@
 // The paper's experiment 2, simulated: on held-out blocks of a walk with a saturating soft-iron
-// piece the network must reach RMS <= 0.25 deg and max <= 0.8 deg (1 s block means) and clearly
-// beat the deviation table; on a purely linear disturbance it must not lose to it; the clock offset
-// between the streams must come out within one sample. Bad reference columns are input errors.
+// piece (tilt from the EKF walking preset, the walk's speed being known) the network must reach
+// RMS <= 0.25 deg and max <= 0.8 deg (1 s block means) and clearly beat the deviation table; on a
+// purely linear disturbance it must not lose to it; the clock offset between the streams must come
+// out within one sample. Bad reference columns are input errors.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -33,8 +34,9 @@ struct Outcome {
   double offsetS;
 };
 
-Outcome run(const sim::HeadingScenario& s, const char* name) {
-  const HeadingData d = prepareHeadingData(recordingOf(s), s.calibration);
+Outcome run(const sim::HeadingScenario& s, const char* name,
+            const HeadingDataOptions& options = {}) {
+  const HeadingData d = prepareHeadingData(recordingOf(s), s.calibration, options);
   ComparisonOptions o;
   const neural::TimeSplit split = neural::splitByTimeBlocks(d.t, d.usable, o.split);
   const HeadingModels m = trainHeadingModels(d, split, o);
@@ -47,11 +49,16 @@ Outcome run(const sim::HeadingScenario& s, const char* name) {
 
 }  // namespace
 
+// The paper's protocol with its known 5 km/h: tilt from the EKF walking preset, which removes the
+// centripetal acceleration of that speed (`--motion walk`). The default tilt, which assumes no
+// speed, is judged on this walk by core_evaluation_family_test (FamilyTable1).
 TEST(HeadingEvaluation, WalkWithSaturatingSoftIronNetworkBeatsTheDeviationTable) {
   sim::WalkOptions w;
   w.durationS = 500;
   const sim::HeadingScenario s = sim::simulateWalk(w);
-  const Outcome r = run(s, "walk");
+  HeadingDataOptions walking;
+  walking.tiltSource = TiltSource::kEkf;  // EkfOptions::walking(), smoothed
+  const Outcome r = run(s, "walk (EKF walking preset)", walking);
   EXPECT_NEAR(r.offsetS, w.referenceLagS, 1.0 / w.rateHz);  // within one sample
   const HeadingMetrics& net = r.comparison.of("network");
   const HeadingMetrics& table = r.comparison.of("deviation_table");

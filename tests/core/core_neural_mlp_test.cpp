@@ -206,3 +206,57 @@ TEST(TimeSplit, BlocksNeverShareTimeAndGuardsSeparateThem) {
   o.seed = 2;
   EXPECT_NE(splitByTimeBlocks(t, {}, o).test, s.test);
 }
+
+// A first stage (deviation-table coefficients) plus a network that learns the residual: the model
+// reproduces a correction the table alone cannot (a tilt term), keeps the stage through JSON and
+// the device array, and drops a residual that only fits noise.
+TEST(HeadingModel, LearnsTheResidualOfAFirstStageAndDropsAUselessOne) {
+  const std::vector<double> base{0.5, 2.0, -1.0, 0.3, 0.2};  // A, B1, C1, B2, C2
+  auto table = [&](double hDeg) {
+    const double h = hDeg * M_PI / 180.0;
+    return base[0] + base[1] * std::sin(h) + base[2] * std::cos(h) + base[3] * std::sin(2 * h) +
+           base[4] * std::cos(2 * h);
+  };
+  std::vector<HeadingInput> in, val;
+  std::vector<double> withTilt, tableOnly, valWithTilt, valTableOnly;
+  for (int i = 0; i < 3000; ++i) {
+    HeadingInput x;
+    x.magneticHeadingDeg = std::fmod(i * 7.3, 360.0);
+    x.rollRad = 0.15 * std::sin(i * 0.013);
+    x.pitchRad = 0.1 * std::cos(i * 0.017);
+    const double tilt = 8.0 * x.rollRad * std::cos(x.magneticHeadingDeg * M_PI / 180.0);
+    const double noise = 0.05 * std::sin(i * 12.9898);  // deterministic, unlearnable
+    (i % 5 == 0 ? val : in).push_back(x);
+    (i % 5 == 0 ? valWithTilt : withTilt).push_back(table(x.magneticHeadingDeg) + tilt);
+    (i % 5 == 0 ? valTableOnly : tableOnly).push_back(table(x.magneticHeadingDeg) + noise);
+  }
+  HeadingModelOptions o;
+  TrainReport r;
+  const HeadingModel m = HeadingModel::train(in, withTilt, val, valWithTilt, o, &r, base);
+  double worst = 0;
+  for (std::size_t i = 0; i < val.size(); ++i)
+    worst = std::max(worst, std::abs(m.correctionDeg(val[i]) - valWithTilt[i]));
+  EXPECT_LT(worst, 0.1);
+  EXPECT_EQ(r.stopReason.find("residual dropped"), std::string::npos);
+  const HeadingModel back = HeadingModel::fromJson(nlohmann::json::parse(m.toJson().dump()));
+  EXPECT_EQ(back.baseFourier(), base);
+  EXPECT_NEAR(back.correctionDeg(val[3]), m.correctionDeg(val[3]), 1e-9);
+  const DeviceArray d = m.toDeviceArray();
+  EXPECT_EQ(d.values.size(), d.layout["count"].get<std::size_t>());
+  EXPECT_EQ(d.layout["base_fourier"]["offset"].get<std::size_t>() + base.size(), d.values.size());
+
+  // Nothing beyond the table to learn: whatever the network keeps must not be worse than the
+  // table on validation, and a dropped residual leaves exactly the table.
+  TrainReport r2;
+  const HeadingModel plain = HeadingModel::train(in, tableOnly, val, valTableOnly, o, &r2, base);
+  double netSq = 0, tableSq = 0;
+  for (std::size_t i = 0; i < val.size(); ++i) {
+    netSq += std::pow(plain.correctionDeg(val[i]) - valTableOnly[i], 2);
+    tableSq += std::pow(table(val[i].magneticHeadingDeg) - valTableOnly[i], 2);
+  }
+  EXPECT_LE(netSq, tableSq * (1 + 1e-9));
+  if (r2.stopReason.find("residual dropped") != std::string::npos)
+    EXPECT_NEAR(plain.correctionDeg(val[0]), table(val[0].magneticHeadingDeg), 1e-9);
+  EXPECT_THROW((void)HeadingModel::train(in, withTilt, val, valWithTilt, o, nullptr, {1.0, 2.0}),
+               std::invalid_argument);
+}

@@ -123,9 +123,9 @@ const std::map<std::string, std::function<int(const SimulateRequest&)>>& scenari
 
 // Options of every scenario; a scenario ignores those it has no use for.
 const std::set<std::string> kValueOptions = {
-    "--scenario", "--samples", "--noise",         "--seed", "--outliers", "--field", "--dip",
-    "--max-tilt", "--unit",    "--counts-per-ut", "-o",     "--output",   "--truth",
-    "--duration", "--lag"};
+    "--scenario", "--samples", "--noise",    "--seed",     "--outliers",
+    "--field",    "--dip",     "--max-tilt", "--unit",     "--counts-per-ut",
+    "-o",         "--output",  "--truth",    "--duration", "--lag"};
 
 int runSimulate(const std::vector<std::string>& argv) {
   const Arguments args(argv, kValueOptions, {});

@@ -55,7 +55,8 @@ int simulateHeadingScenario(const Arguments& args, const std::string& scenario,
         sim::familyMember(scenario.substr(std::string(kFamilyPrefix).size()));
     const double duration = args.number("--duration", 600.0);
     if (duration < 20 || duration > 36000) throw UsageError("option --duration: 20 to 36000 s");
-    const sim::FamilyScenario f = sim::simulateFamilyMember(member, std::uint64_t(seed), duration, 50.0, noise);
+    const sim::FamilyScenario f =
+        sim::simulateFamilyMember(member, std::uint64_t(seed), duration, 50.0, noise);
     s = f.scenario;
     noise.refHeadingNoiseDeg = f.draw.refNoiseDeg;
     disturbance = softIronName(member.softIron);

@@ -1,6 +1,6 @@
 #pragma once
-// The heading scenarios of `magcal simulate` (walk, walk-linear, turntable, family-*), kept beside the
-// calibration scenarios' table in simulate.cpp.
+// The heading scenarios of `magcal simulate` (walk, walk-linear, turntable, family-*), kept beside
+// the calibration scenarios' table in simulate.cpp.
 #include <string>
 #include <vector>
 
