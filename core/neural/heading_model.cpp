@@ -136,8 +136,12 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
     const Eigen::MatrixXd y = m.net_.forward(m.featureMatrix(judgeIn));
     std::vector<double> net(judgeIn.size());
     for (std::size_t i = 0; i < net.size(); ++i) net[i] = m.networkDeg(y, long(i));
-    if (meanSquaredDeg(net, judgeTarget) >=
-        meanSquaredDeg(std::vector<double>(judgeTarget.size(), 0.0), judgeTarget)) {
+    const double withResidual = meanSquaredDeg(net, judgeTarget);
+    const double firstStage =
+        meanSquaredDeg(std::vector<double>(judgeTarget.size(), 0.0), judgeTarget);
+    r.firstStageValidationMseDeg2 = firstStage;
+    r.residualValidationMseDeg2 = withResidual;
+    if (withResidual >= (1.0 - options.minResidualGain) * firstStage) {
       m.zeroOutputLayer();
       r.stopReason += "; residual dropped (no better than the first stage alone)";
     }

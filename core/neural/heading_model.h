@@ -31,6 +31,12 @@ struct HeadingModelOptions {
   bool useField = false;
   CorrectionOutput output = CorrectionOutput::kAngle;
   std::uint64_t seed = 1;  ///< initial weights
+  /// With a first stage: the residual network is kept only when it removes more than this
+  /// fraction of the first stage's validation MSE. 0: any improvement. 0.15 was tried on the
+  /// motion family (seeds 11, 21, 31): it dropped the vehicle's residual on seed 11 (good) but not
+  /// on seed 21 (where it did not transfer), and dropped a useful one on `warming` seed 31 (0.26 ->
+  /// 0.35 deg held out), so it is not the default.
+  double minResidualGain = 0.0;
   TrainOptions training;
 };
 
@@ -49,8 +55,9 @@ class HeadingModel {
   /// `baseFourier` (A, B_1, C_1, ..., B_k, C_k of a Fourier series in the magnetic heading, may be
   /// empty): the model's correction is that series plus the network, which learns the residual.
   /// When the trained residual does not lower the validation error (training error without
-  /// validation data) below the series alone, the network's output is zeroed and the report says
-  /// so: the model is then never worse than its first stage on the data that judged it.
+  /// validation data) by options.minResidualGain below the first stage alone, the network's
+  /// output is zeroed and the report says so: the model is then never worse than its first stage
+  /// on the data that judged it.
   static HeadingModel train(const std::vector<HeadingInput>& in,
                             const std::vector<double>& targetDeg,
                             const std::vector<HeadingInput>& valIn,

@@ -45,6 +45,9 @@ struct TrainReport {
   double trainMse = 0;
   double validationMse = 0;
   bool cancelled = false;
+  /// HeadingModel with a first stage: validation MSE (deg^2) of the first stage alone and with
+  /// the residual network (0 when there is no first stage).
+  double firstStageValidationMseDeg2 = 0, residualValidationMseDeg2 = 0;
   std::string stopReason;  ///< "early stopping", "max epochs", "converged", "cancelled"
 };
 

@@ -49,6 +49,7 @@ struct MemberResult {
   HeadingComparison held;
   double offsetS = 0, truthLagS = 0;
   std::string stopReason;
+  double firstStageMse = 0, residualMse = 0;  ///< validation blocks of the training seed, deg^2
 };
 
 MemberResult runMember(const sim::FamilyMember& member) {
@@ -68,6 +69,8 @@ MemberResult runMember(const sim::FamilyMember& member) {
   r.offsetS = dJudge.alignment.offsetS;
   r.truthLagS = judge.scenario.referenceLagS;
   r.stopReason = models.report.stopReason;
+  r.firstStageMse = models.report.firstStageValidationMseDeg2;
+  r.residualMse = models.report.residualValidationMseDeg2;
   return r;
 }
 
@@ -82,7 +85,8 @@ void printRow(const sim::FamilyMember& m, const MemberResult& r) {
       four.blocks.rmsDeg, four.blocks.maxAbsDeg, r.held.of("none").blocks.rmsDeg,
       r.held.of("none").blocks.maxAbsDeg, net.samples.maxAbsDeg, 1000.0 * (r.offsetS - r.truthLagS),
       r.offsetS, r.truthLagS);
-  std::printf("    (network: %s)\n", r.stopReason.c_str());
+  std::printf("    (network: %s; validation MSE first stage %.3f, with residual %.3f deg^2)\n",
+              r.stopReason.c_str(), r.firstStageMse, r.residualMse);
 }
 
 class Family : public ::testing::TestWithParam<std::string> {};

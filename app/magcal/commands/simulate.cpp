@@ -153,7 +153,9 @@ MAGCAL_REGISTER_COMMAND(Command{
     "        [--field UT] [--dip DEG] [--max-tilt DEG]\n"
     "  DATA.csv: sample, mx,my,mz (unit in the header), acc_x..z, heading_deg, outlier.\n"
     "  walk, walk-linear, turntable: [--duration S] [--lag S]; DATA.csv has t, mag_x..z,\n"
-    "  acc_x..z, gyr_x..z, ref_heading_deg and the true heading, roll and pitch.",
+    "  acc_x..z, gyr_x..z, ref_heading_deg and the true heading, roll and pitch.\n"
+    "  family-<member> (spot-turns, walk-turns, brisk, slow-stops, hand-sway, mixed-linear,\n"
+    "  warming, slow-turns-strong, vehicle): [--duration S]; motion drawn from the seed.",
     runSimulate});
 
 }  // namespace magcal::cli
