@@ -106,22 +106,26 @@ int simulateHeading(const SimulateRequest& r) {
 }
 
 const std::map<std::string, std::function<int(const SimulateRequest&)>>& scenarios() {
-  static const std::map<std::string, std::function<int(const SimulateRequest&)>> table = {
-      {"tumble", simulateCalibration},
-      {"tilt30", simulateCalibration},
-      {"planar", simulateCalibration},
-      {"walk", simulateHeading},  // heading scenarios: simulate_heading.cpp
-      {"walk-linear", simulateHeading},
-      {"turntable", simulateHeading},
-  };
+  static const std::map<std::string, std::function<int(const SimulateRequest&)>> table = [] {
+    std::map<std::string, std::function<int(const SimulateRequest&)>> t = {
+        {"tumble", simulateCalibration},
+        {"tilt30", simulateCalibration},
+        {"planar", simulateCalibration},
+        {"walk", simulateHeading},  // heading scenarios: simulate_heading.cpp
+        {"walk-linear", simulateHeading},
+        {"turntable", simulateHeading},
+    };
+    for (const std::string& name : familyScenarioNames()) t[name] = simulateHeading;
+    return t;
+  }();
   return table;
 }
 
 // Options of every scenario; a scenario ignores those it has no use for.
 const std::set<std::string> kValueOptions = {
-    "--scenario", "--samples", "--noise",         "--seed", "--outliers", "--field", "--dip",
-    "--max-tilt", "--unit",    "--counts-per-ut", "-o",     "--output",   "--truth",
-    "--duration", "--lag"};
+    "--scenario", "--samples", "--noise",    "--seed",     "--outliers",
+    "--field",    "--dip",     "--max-tilt", "--unit",     "--counts-per-ut",
+    "-o",         "--output",  "--truth",    "--duration", "--lag"};
 
 int runSimulate(const std::vector<std::string>& argv) {
   const Arguments args(argv, kValueOptions, {});
@@ -149,7 +153,9 @@ MAGCAL_REGISTER_COMMAND(Command{
     "        [--field UT] [--dip DEG] [--max-tilt DEG]\n"
     "  DATA.csv: sample, mx,my,mz (unit in the header), acc_x..z, heading_deg, outlier.\n"
     "  walk, walk-linear, turntable: [--duration S] [--lag S]; DATA.csv has t, mag_x..z,\n"
-    "  acc_x..z, gyr_x..z, ref_heading_deg and the true heading, roll and pitch.",
+    "  acc_x..z, gyr_x..z, ref_heading_deg and the true heading, roll and pitch.\n"
+    "  family-<member> (spot-turns, walk-turns, brisk, slow-stops, hand-sway, mixed-linear,\n"
+    "  warming, slow-turns-strong, vehicle): [--duration S]; motion drawn from the seed.",
     runSimulate});
 
 }  // namespace magcal::cli
