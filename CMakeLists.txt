@@ -20,6 +20,32 @@ option(MAGCAL_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Sanitizer trees (./magcal.sh sanitize): "address" = ASan + UBSan, "thread" = TSan. Every target
+# of the tree is instrumented so that errors in the libraries are caught, not only in the tests.
+set(MAGCAL_SANITIZE "" CACHE STRING "Sanitizer build: empty, address (ASan+UBSan) or thread (TSan)")
+# libFuzzer targets (magcal_fuzzers) live in an ASan tree built by clang: every library gets the
+# coverage instrumentation too, so one cold build serves the fuzzers and the ASan test run.
+if(MAGCAL_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  if(MAGCAL_SANITIZE STREQUAL "thread")
+    message(FATAL_ERROR "MAGCAL_BUILD_FUZZ needs MAGCAL_SANITIZE=address (or empty), not thread")
+  endif()
+  set(MAGCAL_SANITIZE address)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(MAGCAL_FUZZ_FLAGS -fsanitize=fuzzer)
+  add_custom_target(magcal_fuzzers)
+endif()
+if(MAGCAL_SANITIZE STREQUAL "address")
+  set(MAGCAL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+elseif(MAGCAL_SANITIZE STREQUAL "thread")
+  set(MAGCAL_SANITIZE_FLAGS -fsanitize=thread)
+elseif(NOT MAGCAL_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "MAGCAL_SANITIZE must be empty, address or thread, not '${MAGCAL_SANITIZE}'")
+endif()
+if(MAGCAL_SANITIZE_FLAGS)
+  add_compile_options(${MAGCAL_SANITIZE_FLAGS} -fno-omit-frame-pointer)
+  add_link_options(${MAGCAL_SANITIZE_FLAGS})
+endif()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

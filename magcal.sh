@@ -2,9 +2,10 @@
 # MagCal Workstation: one script for set-up, build, tests and the demo.
 #   ./magcal.sh setup   install the Debian packages the build needs (idempotent, quiet when present)
 #   ./magcal.sh build   Release build into build/, programs in build/bin/
-#   ./magcal.sh test    setup + build + every test (GUI tests under Xvfb)
+#   ./magcal.sh test    setup + build + every test (GUI tests under Xvfb), then sanitize
 #   ./magcal.sh demo    setup + build + open the workstation on the simulated AHRS and reference IMU
 #   ./magcal.sh bench   setup + build + run the benchmarks in bench/
+#   ./magcal.sh sanitize  ASan+UBSan build and tests (build-asan/), TSan on threaded tests (build-tsan/)
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -56,29 +57,62 @@ cmd_build() {
 }
 
 cmd_fuzz_build() {
-  # libFuzzer needs clang; the codec targets build alone in their own tree.
-  local dir="$BUILD_DIR-fuzz"
-  if [ ! -f "$dir/build.ninja" ]; then
-    CC=clang CXX=clang++ cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DMAGCAL_BUILD_GUI=OFF -DMAGCAL_BUILD_TESTS=OFF -DMAGCAL_BUILD_BENCH=OFF -DMAGCAL_BUILD_FUZZ=ON \
-      $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  fi
-  cmake --build "$dir" -j "$(nproc)" --target magcal_fuzzers
+  # The codec and file-parser fuzzers are built by clang in the ASan tree (see cmd_sanitize).
+  sanitize_configure "$BUILD_DIR-asan" address
+  cmake --build "$BUILD_DIR-asan" -j "$(nproc)" --target magcal_fuzzers
+}
+
+# --- sanitizers (./magcal.sh sanitize) ---
+# ASan + UBSan over core, device, app and their tests (GUI and benchmarks off), then TSan over the
+# tests that run threads (reader threads, recorder, simulator, pty/tcp transports, CLI stream/record).
+# -O1 -g1 keeps the cold build short; assertions stay on. Reports stop at the first error.
+SANITIZE_TSAN_TESTS=(device_stream_test device_transport_pty_test device_transport_tcp_test
+  device_simulator_test device_writeback_test cli_stream_e2e_test cli_stream_record_test)
+
+# The ASan tree is built by clang and holds the libFuzzer targets too (one cold build for both);
+# the TSan tree by gcc.
+sanitize_configure() { # dir kind
+  [ -f "$1/build.ninja" ] && return 0
+  local compilers=(CC=gcc CXX=g++) fuzz=OFF
+  if [ "$2" = address ]; then compilers=(CC=clang CXX=clang++); fuzz=ON; fi
+  env "${compilers[@]}" cmake -S "$ROOT" -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" -DMAGCAL_SANITIZE="$2" \
+    -DMAGCAL_BUILD_FUZZ=$fuzz -DMAGCAL_BUILD_GUI=OFF -DMAGCAL_BUILD_BENCH=OFF \
+    $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+}
+
+cmd_sanitize() {
+  local asan="$BUILD_DIR-asan" tsan="$BUILD_DIR-tsan"
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:print_summary=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1:report_error_type=1}
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:history_size=4}
+  export MAGCAL_TEST_OUTPUT=${MAGCAL_TEST_OUTPUT:-$BUILD_DIR/test-output}
+  mkdir -p "$MAGCAL_TEST_OUTPUT"
+  log "AddressSanitizer + UndefinedBehaviorSanitizer: $asan"
+  sanitize_configure "$asan" address
+  cmake --build "$asan" -j "$(nproc)"
+  ctest --test-dir "$asan" -L sanitize-address --output-on-failure -j 2
+  log "ThreadSanitizer (threaded tests only): $tsan"
+  sanitize_configure "$tsan" thread
+  cmake --build "$tsan" -j "$(nproc)" --target magcal magcal-sim "${SANITIZE_TSAN_TESTS[@]}"
+  local only
+  only=$(IFS='|'; echo "${SANITIZE_TSAN_TESTS[*]}")
+  ctest --test-dir "$tsan" -L sanitize-thread -R "^($only)[.]" --output-on-failure -j 2
 }
 
 cmd_test() {
   cmd_setup
   cmd_build
-  if [ -f "$ROOT/device/fuzz/CMakeLists.txt" ]; then
-    cmd_fuzz_build
-    export MAGCAL_FUZZ_DIR="$BUILD_DIR-fuzz/bin"
-  fi
+  cmd_fuzz_build
+  export MAGCAL_FUZZ_DIR="$BUILD_DIR-asan/bin"
   export QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-xcb}
   export MAGCAL_TEST_OUTPUT=${MAGCAL_TEST_OUTPUT:-$BUILD_DIR/test-output}
   mkdir -p "$MAGCAL_TEST_OUTPUT"
   # Every test, GUI ones included, runs under a virtual X server with Mesa's software OpenGL.
   xvfb-run -a -s "-screen 0 1600x1000x24 +extension GLX" \
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j 2 --timeout 900
+  # CI runs the sanitizer trees too; MAGCAL_TEST_SANITIZE=0 skips them on a developer's machine.
+  if [ "${MAGCAL_TEST_SANITIZE:-1}" != 0 ]; then cmd_sanitize; fi
 }
 
 cmd_demo() {
@@ -107,5 +141,6 @@ case "${1:-}" in
   test) cmd_test ;;
   demo) cmd_demo ;;
   bench) cmd_bench ;;
-  *) echo "usage: $0 setup|build|test|demo|bench" >&2; exit 64 ;;
+  sanitize) cmd_setup; cmd_sanitize ;;
+  *) echo "usage: $0 setup|build|test|demo|bench|sanitize" >&2; exit 64 ;;
 esac

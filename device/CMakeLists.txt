@@ -12,7 +12,7 @@ file(GLOB MAGCAL_DEVICE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/recording/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/writeback/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulator/*.cpp)
-if(MAGCAL_DEVICE_SOURCES AND NOT MAGCAL_BUILD_FUZZ)
+if(MAGCAL_DEVICE_SOURCES)
   add_library(magcal_device STATIC ${MAGCAL_DEVICE_SOURCES})
   target_link_libraries(magcal_device PUBLIC magcal_core PkgConfig::SERIALPORT Threads::Threads)
   if(TARGET magcal_codecs)

@@ -59,11 +59,22 @@ nlohmann::json FourierCorrection::toJson() const {
 FourierCorrection FourierCorrection::fromJson(const nlohmann::json& j) {
   if (!j.contains("order") || !j.contains("coefficients"))
     throw std::invalid_argument("Fourier correction: needs 'order' and 'coefficients'");
+  // Far above the orders fitted (the deviation table is order 2, the Fourier baseline a few):
+  // checked as a double first, because converting 1e300 to int is undefined behaviour.
+  constexpr int kMaxOrder = 64;
+  const auto& order = j.at("order");
+  const double d = order.is_number() ? order.get<double>() : -1.0;
+  if (!(d >= 0 && d <= kMaxOrder) || d != std::floor(d))
+    throw std::invalid_argument("Fourier correction: 'order' must be a whole number from 0 to " +
+                                std::to_string(kMaxOrder));
   FourierCorrection f;
-  f.order_ = j.at("order").get<int>();
+  f.order_ = static_cast<int>(d);
   f.coef_ = j.at("coefficients").get<std::vector<double>>();
-  if (f.order_ < 0 || long(f.coef_.size()) != 1 + 2 * f.order_)
+  if (long(f.coef_.size()) != 1 + 2 * f.order_)
     throw std::invalid_argument("Fourier correction: order and coefficient count disagree");
+  for (double c : f.coef_)
+    if (!std::isfinite(c))
+      throw std::invalid_argument("Fourier correction: coefficient not finite");
   return f;
 }
 

@@ -148,4 +148,16 @@ HeadingModels headingModelsFromJson(const nlohmann::json& j) {
   return m;
 }
 
+HeadingModels headingModelsFromJson(const nlohmann::json& j, const std::string& source) {
+  // Only the refusals of the readers (invalid_argument, wrong JSON types) are bad input; anything
+  // else (bad_alloc, out_of_range) would be a bug and stays what it is.
+  try {
+    return headingModelsFromJson(j);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source, 0, std::string("heading_model: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, 0, std::string("heading_model: ") + e.what());
+  }
+}
+
 }  // namespace magcal::evaluation

@@ -68,5 +68,8 @@ struct HeadingComparison {
 [[nodiscard]] nlohmann::json toJson(const HeadingModels& m);
 /// Throws std::invalid_argument naming what is missing.
 [[nodiscard]] HeadingModels headingModelsFromJson(const nlohmann::json& j);
+/// The same for a model a user hands us: any problem is an InputError naming `source`.
+[[nodiscard]] HeadingModels headingModelsFromJson(const nlohmann::json& j,
+                                                  const std::string& source);
 
 }  // namespace magcal::evaluation

@@ -2,7 +2,9 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
+#include <limits>
 
 #include "core/common/input_error.h"
 #include "core/io/atomic_write.h"
@@ -25,6 +27,9 @@ json mat(const Eigen::Matrix3d& m) {
 // Validating accessors: every complaint names the key path.
 class Reader {
  public:
+  /// Largest count a file may hold (2^53: every integer up to it is exact in a double).
+  static constexpr double kMaxCount = 9007199254740992.0;
+
   Reader(const std::string& source) : source_(source) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
@@ -44,6 +49,14 @@ class Reader {
   }
   double number(const json& obj, const std::string& key, const std::string& path) const {
     return number(get(obj, key, path), path.empty() ? key : path + "." + key);
+  }
+  /// A count: a whole number from 0 to `max`. Checked before any conversion, because casting a
+  /// double outside the target's range (1e300 samples) is undefined behaviour.
+  std::size_t count(const json& v, const std::string& key, double max = kMaxCount) const {
+    const double d = number(v, key);
+    if (d < 0 || d != std::floor(d) || d > max)
+      fail(key, "expected a whole number from 0 to " + std::to_string(static_cast<long long>(max)));
+    return static_cast<std::size_t>(d);
   }
   std::optional<double> optionalNumber(const json& obj, const std::string& key) const {
     return obj.contains(key) ? std::optional<double>(number(obj.at(key), key)) : std::nullopt;
@@ -94,9 +107,7 @@ void readAlignment(const Reader& r, const json& j, FitResult& f) {
   a.verticalComponent = r.number(j, "vertical_component", k);
   a.gravity = r.number(j, "gravity", k);
   if (j.contains("downweighted")) {
-    const double d = r.number(j["downweighted"], k + ".downweighted");
-    if (d < 0 || d != std::floor(d)) r.fail(k + ".downweighted", "expected a count");
-    a.downweighted = static_cast<std::size_t>(d);
+    a.downweighted = r.count(j["downweighted"], k + ".downweighted");
   }
   const auto& s = r.get(j, "residual_sigma", k);
   a.verticalSigma = r.number(s, "vertical", k + ".residual_sigma");
@@ -208,7 +219,11 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
     r.fail("format", "not a magcal calibration file");
   const auto& versionValue = r.get(j, "version", "");
   if (!versionValue.is_number_integer()) r.fail("version", "expected an integer");
-  const int version = versionValue.get<int>();
+  // Compared as a 64-bit number: get<int>() would wrap 4294967297 round to 1.
+  const std::int64_t version =
+      versionValue.is_number_unsigned() && versionValue.get<std::uint64_t>() > INT64_MAX
+          ? INT64_MAX
+          : versionValue.get<std::int64_t>();
   if (version < 1 || version > kCalibrationFileVersion)
     r.fail("version", std::to_string(version) + " is not supported (this program reads 1 to " +
                           std::to_string(kCalibrationFileVersion) + ")");
@@ -246,9 +261,10 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
       if (!counts.is_array() || counts.size() != 100)
         r.fail("coverage_detail.region_counts", "expected 100 integers");
       for (int i = 0; i < 100; ++i) {
-        if (!counts[i].is_number_integer() || counts[i].get<int>() < 0)
+        if (!counts[i].is_number_integer())
           r.fail("coverage_detail.region_counts", "expected non-negative integers");
-        f.coverage.regionCounts[i] = counts[i].get<int>();
+        f.coverage.regionCounts[i] = static_cast<int>(
+            r.count(counts[i], "coverage_detail.region_counts", std::numeric_limits<int>::max()));
       }
     }
   }
@@ -312,12 +328,12 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
   if (j.contains("solver")) {
     const auto& s = j["solver"];
     if (s.contains("iterations"))
-      f.iterations = static_cast<int>(r.number(s["iterations"], "solver.iterations"));
+      f.iterations = static_cast<int>(
+          r.count(s["iterations"], "solver.iterations", std::numeric_limits<int>::max()));
     if (s.contains("termination"))
       f.terminationReason = r.string(s["termination"], "solver.termination");
     if (s.contains("outliers_downweighted"))
-      f.outliersDownweighted = static_cast<std::size_t>(
-          r.number(s["outliers_downweighted"], "solver.outliers_downweighted"));
+      f.outliersDownweighted = r.count(s["outliers_downweighted"], "solver.outliers_downweighted");
   }
   if (j.contains("expected_field")) {
     const auto& e = j["expected_field"];
@@ -333,10 +349,8 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
   if (file.provenance.inputSha256.size() != 64 ||
       file.provenance.inputSha256.find_first_not_of("0123456789abcdef") != std::string::npos)
     r.fail("provenance.input_sha256", "expected 64 lower-case hex digits");
-  const double count = r.number(pr, "sample_count", "provenance");
-  if (count < 0 || count != std::floor(count))
-    r.fail("provenance.sample_count", "expected a non-negative integer");
-  file.provenance.sampleCount = static_cast<std::size_t>(count);
+  file.provenance.sampleCount =
+      r.count(r.get(pr, "sample_count", "provenance"), "provenance.sample_count");
   f.sampleCount = file.provenance.sampleCount;
   file.provenance.createdUtc =
       r.string(r.get(pr, "created_utc", "provenance"), "provenance.created_utc");

@@ -134,9 +134,14 @@ HeadingModel HeadingModel::fromJson(const nlohmann::json& j) {
   const auto sd = j.at("input_std").get<std::vector<double>>();
   if (mean.size() != names.size() || sd.size() != names.size())
     throw std::invalid_argument("heading model: input_mean/input_std do not match the inputs");
+  for (std::size_t i = 0; i < mean.size(); ++i)
+    if (!std::isfinite(mean[i]) || !std::isfinite(sd[i]) || !(sd[i] > 0))
+      throw std::invalid_argument("heading model: input_mean/input_std must be finite, std > 0");
   m.mean_ = Eigen::Map<const Eigen::VectorXd>(mean.data(), long(mean.size()));
   m.std_ = Eigen::Map<const Eigen::VectorXd>(sd.data(), long(sd.size()));
   m.outputScale_ = j.value("output_scale_deg", 1.0);
+  if (!std::isfinite(m.outputScale_))
+    throw std::invalid_argument("heading model: output_scale_deg is not finite");
   m.net_ = Mlp::fromJson(j.at("network"));
   if (m.net_.inputs() != int(names.size()) ||
       m.net_.outputs() != (m.output_ == CorrectionOutput::kAngle ? 1 : 2))

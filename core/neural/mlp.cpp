@@ -167,17 +167,52 @@ nlohmann::json Mlp::toJson() const {
   return j;
 }
 
+namespace {
+
+// Bounds on a network read from a file, far above what the trainers make (hidden {10} by default,
+// a few layers of tens of units): a layer size of 1e9 must be refused before anything is allocated.
+constexpr int kMaxLayerUnits = 4096;
+constexpr std::size_t kMaxLayers = 64;
+
+std::vector<int> layerSizes(const nlohmann::json& sizes) {
+  if (!sizes.is_array() || sizes.size() > kMaxLayers + 1)
+    throw std::invalid_argument("network: 'sizes' must be an array of at most " +
+                                std::to_string(kMaxLayers + 1) + " layer sizes");
+  std::vector<int> out;
+  for (const auto& s : sizes) {
+    // Checked as a double first: converting 1e300 to int is undefined behaviour.
+    const double d = s.is_number() ? s.get<double>() : 0.0;
+    if (!(d >= 1 && d <= kMaxLayerUnits) || d != std::floor(d))
+      throw std::invalid_argument("network: layer sizes must be whole numbers from 1 to " +
+                                  std::to_string(kMaxLayerUnits));
+    out.push_back(static_cast<int>(d));
+  }
+  return out;
+}
+
+}  // namespace
+
 Mlp Mlp::fromJson(const nlohmann::json& j) {
   for (const char* key : {"sizes", "activations", "parameters"})
     if (!j.contains(key))
       throw std::invalid_argument(std::string("network: missing '") + key + "'");
+  const std::vector<int> sizes = layerSizes(j.at("sizes"));
   std::vector<Activation> acts;
+  if (!j.at("activations").is_array())
+    throw std::invalid_argument("network: 'activations' must be an array of names");
   for (const auto& a : j.at("activations")) acts.push_back(parseActivation(a.get<std::string>()));
-  Mlp m(j.at("sizes").get<std::vector<int>>(), acts, 0);
   const auto p = j.at("parameters").get<std::vector<double>>();
-  if (long(p.size()) != m.params_.size())
+  // The layout is checked against the file's parameters before the network is allocated.
+  long long needed = 0;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l)
+    needed += static_cast<long long>(sizes[l + 1]) * (sizes[l] + 1);
+  if (static_cast<long long>(p.size()) != needed)
     throw std::invalid_argument("network: " + std::to_string(p.size()) +
-                                " parameters, layout needs " + std::to_string(m.params_.size()));
+                                " parameters, layout needs " + std::to_string(needed));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p[i]))
+      throw std::invalid_argument("network: parameter " + std::to_string(i) + " is not finite");
+  Mlp m(sizes, acts, 0);
   m.params_ = Eigen::Map<const Eigen::VectorXd>(p.data(), long(p.size()));
   return m;
 }

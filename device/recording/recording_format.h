@@ -15,6 +15,8 @@ namespace magcal::device {
 constexpr char kRecordingMagic[] = "MAGCALREC 1\n";
 constexpr std::size_t kRecordHeaderSize = 16;
 constexpr std::uint32_t kMaxRecordLength = 1u << 24;
+/// Latest host time a record may carry (one year of recording, in seconds).
+constexpr double kMaxRecordHostTime = 365.0 * 24 * 3600;
 
 struct RecordedPort {
   std::string name;      ///< port as given, e.g. /dev/pts/5

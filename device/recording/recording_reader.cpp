@@ -55,6 +55,12 @@ std::optional<Record> RecordingReader::next() {
   std::uint64_t bits = 0;
   for (int i = 0; i < 8; ++i) bits |= std::uint64_t(head[8 + i]) << (8 * i);
   std::memcpy(&r.hostTime, &bits, sizeof bits);
+  // Replay waits until hostTime / speed: a NaN, negative or absurd time would be undefined
+  // behaviour when converted to a clock duration, or a wait of centuries.
+  if (!(r.hostTime >= 0 && r.hostTime <= kMaxRecordHostTime))
+    throw InputError(path_, 0,
+                     where() + ": host time " + std::to_string(r.hostTime) +
+                         " s is not between 0 and " + std::to_string(kMaxRecordHostTime) + " s");
   if (length > kMaxRecordLength)
     throw InputError(path_, 0,
                      where() + ": record length " + std::to_string(length) + " too large");

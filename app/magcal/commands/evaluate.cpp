@@ -32,11 +32,7 @@ evaluation::HeadingModels loadModels(const std::optional<std::string>& modelPath
   } else {
     return {};  // nothing trained: only "none" can be reported
   }
-  try {
-    return evaluation::headingModelsFromJson(j);
-  } catch (const std::exception& e) {
-    throw InputError(source, 0, std::string("heading_model: ") + e.what());
-  }
+  return evaluation::headingModelsFromJson(j, source);
 }
 
 int runEvaluate(const std::vector<std::string>& argv) {

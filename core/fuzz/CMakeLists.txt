@@ -1,0 +1,17 @@
+# libFuzzer targets for the files users hand the programs: fuzz_<parser> in bin/ (clang only; the
+# flags and the magcal_fuzzers target come from the top-level CMakeLists.txt).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "MAGCAL_BUILD_FUZZ needs clang (CXX=clang++); file-parser fuzz targets skipped")
+  return()
+endif()
+set(magcal_fuzz_sample_file_libs magcal_io)
+set(magcal_fuzz_calibration_json_libs magcal_io)
+set(magcal_fuzz_heading_model_libs magcal_evaluation)
+set(magcal_fuzz_heading_csv_libs magcal_evaluation)
+foreach(parser sample_file calibration_json heading_model heading_csv)
+  add_executable(fuzz_${parser} fuzz_${parser}.cpp)
+  target_link_libraries(fuzz_${parser} PRIVATE ${magcal_fuzz_${parser}_libs})
+  target_compile_options(fuzz_${parser} PRIVATE ${MAGCAL_FUZZ_FLAGS})
+  target_link_options(fuzz_${parser} PRIVATE ${MAGCAL_FUZZ_FLAGS})
+  add_dependencies(magcal_fuzzers fuzz_${parser})
+endforeach()
