@@ -13,10 +13,12 @@ function(magcal_add_fuzz_test target)
                                      ${MAGCAL_FUZZ_SECONDS} ${ARG_SEEDS})
   math(EXPR limit "${MAGCAL_FUZZ_SECONDS} + 120")
   set_tests_properties(${target} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${limit} LABELS fuzz)
-  add_test(NAME ${target}_regressions
-           COMMAND sh ${run} replay ${MAGCAL_FUZZ_DEFAULT_DIR} ${target} ${ARG_CRASHES})
-  set_tests_properties(${target}_regressions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
-                                                        LABELS fuzz)
+  if(EXISTS ${ARG_CRASHES})
+    add_test(NAME ${target}_regressions
+             COMMAND sh ${run} replay ${MAGCAL_FUZZ_DEFAULT_DIR} ${target} ${ARG_CRASHES})
+    set_tests_properties(${target}_regressions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                                                          LABELS fuzz)
+  endif()
 endfunction()
 
 set(data ${MAGCAL_TEST_DATA_DIR})
