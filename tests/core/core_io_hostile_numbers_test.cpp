@@ -12,6 +12,7 @@
 #include "core/common/input_error.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/io/calibration_file.h"
+#include "core/io/json_text.h"
 
 using magcal::InputError;
 using nlohmann::json;
@@ -95,5 +96,17 @@ TEST(HostileNumbers, ModelSizesAreRefusedBeforeAnythingIsAllocated) {
     const std::string why = modelRefusal(bad);
     EXPECT_EQ(why.rfind("model.json: heading_model: ", 0), 0u)
         << where.to_string() << " = " << value.dump() << ": " << why;
+  }
+}
+
+TEST(HostileNumbers, ANumberBeyondEveryDoubleIsInvalidJsonOnItsLine) {
+  // nlohmann throws out_of_range, not parse_error, for it (found by fuzz_heading_model).
+  try {
+    (void)magcal::io::parseJsonText("{\"version\": 1,\n \"hard_iron\": [1E4426900707, 0, 0]}",
+                                    "cal.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
 }
