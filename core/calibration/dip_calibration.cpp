@@ -48,7 +48,7 @@ FitResult resultOf(const std::vector<Eigen::Vector3d>& samples, const FitOptions
   refined.sigmaEstimate = 1.0;
   refined.iterations = dip.iterations;
   refined.termination = "joint dip fit, " + dip.termination;
-  refined.downweighted = options.robust ? dip.downweighted : 0;
+  refined.downweighted = options.robust.value_or(false) ? dip.downweighted : 0;
   fit::RefineOptions ro = fullOptions;
   ro.shape = shape;
   ro.noiseSigma = 1.0;
@@ -92,7 +92,7 @@ FitResult resultOf(const std::vector<Eigen::Vector3d>& samples, const FitOptions
       << " samples): uncertainties count that many samples as one";
     r.verdict.warnings.push_back(s.str());
   }
-  if (!options.robust && dip.downweighted > 0)
+  if (!options.robust.value_or(false) && dip.downweighted > 0)
     r.verdict.warnings.push_back(std::to_string(dip.downweighted) +
                                  " samples down-weighted in the dip fit (accelerometer off "
                                  "gravity: motion or jerks)");
@@ -167,7 +167,7 @@ std::optional<FitResult> fitNarrowWithDip(const std::vector<Eigen::Vector3d>& sa
   o.priors = fullOptions.reportedPriors.value_or(fullOptions.priors);
   const std::vector<double> weights = restWeights(samples, fullFit.theta.head<3>(), 4.0);
   o.weights = weights.empty() ? nullptr : &weights;
-  o.robust = options.robust;
+  o.robust = options.robust.value_or(false);
   o.cancelled = options.cancelled;
   const std::size_t m = c.models.size();
   // The richest model on all data first: it judges the accelerometer, and its rotation warm-

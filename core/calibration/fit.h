@@ -17,16 +17,20 @@
 
 namespace magcal {
 
-enum class FitModel { Sphere, Diagonal, Full, Auto };  // "sphere", "diag", "full", "auto"
+/// "sphere", "diag", "full", "auto"; "keep": the current calibration kept (a result, or a request
+/// to only judge the current calibration on these samples).
+enum class FitModel { Sphere, Diagonal, Full, Auto, Keep };
 
 std::string toString(FitModel model);
-/// Accepts "sphere", "diag" (or "diagonal"), "full", "auto"; throws std::invalid_argument
+/// Accepts "sphere", "diag" (or "diagonal"), "full", "auto", "keep"; throws std::invalid_argument
 /// otherwise.
 FitModel fitModelFromString(const std::string& text);
 
 struct FitOptions {
   FitModel model = FitModel::Auto;
-  bool robust = false;  ///< Cauchy M-estimator (IRLS) against transients, outliers
+  /// Cauchy M-estimator (IRLS) against transients and outliers: true always (`--robust`), false
+  /// never (`--no-robust`), unset (default) when the residuals show heavy tails (robust_screen.h).
+  std::optional<bool> robust;
   std::optional<double> expectedFieldStrength;  ///< |B| from the world magnetic model, input units
   std::optional<double> expectedDipDeg;  ///< inclination from WMM: heading prediction, dip check
   /// Optional, one per sample: dip consistency check, and on narrow tilt the joint dip fit.
@@ -35,6 +39,9 @@ struct FitOptions {
   /// (gyro_hard_iron.h) as the centre prior, independent of coverage and shape.
   std::vector<Eigen::Vector3d> gyroscope;
   std::vector<double> time;
+  /// The calibration the device applies now (the "keep" candidate); unset: the samples are raw
+  /// readings of an uncorrected sensor (identity, R = mean |m|).
+  std::optional<Calibration> current;
   unsigned seed = 1;                ///< cross-validation folds
   std::function<bool()> cancelled;  ///< optional, polled in long loops
   std::string unit = "uT";          ///< unit of the samples ("uT", "mG", "G", "counts", ...)
@@ -81,6 +88,8 @@ struct AccelerometerAlignment {
 
 struct Verdict {
   bool pass = false;
+  /// One line: "PASS", "FAIL", or "PASS: no recalibration needed (keep the current calibration)".
+  std::string summary;
   std::vector<std::string> reasons;   ///< why it failed (empty when pass)
   std::vector<std::string> warnings;  ///< things to know even when it passes
 };
@@ -91,6 +100,38 @@ struct ModelCandidate {
   double trainRms = 0.0;
   bool chosen = false;
   std::string note;
+  bool gyroscopePrior = false;    ///< centre prior from the gyroscope (gyro_centre.h)
+  double headingChangeDeg = 0.0;  ///< RMS level-heading change against the current calibration
+  double headingSigmaDeg = 0.0;   ///< noise + coverage 1-sigma of its heading (model_choice.h)
+  double headingBiasDeg = 0.0;    ///< model error: its heading bias against the reference model
+  double expectedHeadingErrorDeg = 0.0;  ///< sqrt(sigma^2 + bias^2): what the choice minimises
+};
+
+/// The parts of the predicted heading error (deg, 1 sigma, RMS over level headings).
+struct HeadingUncertainty {
+  double noiseDeg = 0.0;     ///< from the fit covariance
+  double coverageDeg = 0.0;  ///< jackknife over the direction-region folds
+  double modelDeg = 0.0;     ///< bias of the chosen model against the reference model
+  double totalDeg = 0.0;     ///< root sum of squares = FitResult::predictedHeadingErrorDeg
+};
+
+/// A run of consecutive rejected samples (gaps up to 10 samples merged).
+struct RejectedRange {
+  double begin = 0.0, end = 0.0;  ///< time stamps (s), or sample numbers (1-based) without time
+  std::size_t samples = 0;
+};
+
+/// Samples the robust fit rejected (further than 5 robust sigmas off the sphere).
+struct RejectionSummary {
+  bool robust = false;      ///< the Cauchy M-estimator was used
+  std::string robustWhy;    ///< asked, or the heavy tails found
+  double tailFraction = 0;  ///< outliers in the first (algebraic) fit's residuals
+  std::size_t count = 0;
+  double fraction = 0.0;
+  double warnAbove = 0.05;  ///< rejected fraction that warns (stored with the calibration)
+  double failAbove = 0.20;  ///< rejected fraction that fails
+  bool rangesInSeconds = false;
+  std::vector<RejectedRange> ranges;  ///< longest first
 };
 
 struct FitResult {
@@ -102,7 +143,8 @@ struct FitResult {
   double magnitudeSpreadAfter = 0.0;   ///< std(|W(m-b)|)
   ParameterUncertainty uncertainty;
   PhysicalParameters physical;
-  double predictedHeadingErrorDeg = 0.0;  ///< 1-sigma heading error the covariance predicts
+  double predictedHeadingErrorDeg = 0.0;  ///< 1-sigma heading error: noise, coverage and model
+  HeadingUncertainty heading;
   CoverageReport coverage{};
   std::vector<ModelCandidate> candidates;
   Verdict verdict;
@@ -110,6 +152,7 @@ struct FitResult {
   std::string terminationReason;
   std::size_t sampleCount = 0;
   std::size_t outliersDownweighted = 0;  ///< robust fit: samples with weight < 0.5
+  RejectionSummary rejection;
   AccelerometerAlignment accelerometerAlignment;
 
   /// Readable multi-line summary (CLI, GUI and PDF print the same text).

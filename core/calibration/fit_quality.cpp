@@ -106,6 +106,32 @@ double headingDifferenceDeg(const Calibration& other, const Calibration& referen
   return std::sqrt(ss / 360) * kDeg;
 }
 
+double recordedHeadingDifferenceDeg(const Calibration& a, const Calibration& b,
+                                    const std::vector<Eigen::Vector3d>& samples,
+                                    const std::vector<double>& weights,
+                                    const std::vector<Eigen::Vector3d>& accelerometer,
+                                    double dipDeg, std::size_t maxSamples) {
+  const std::size_t stride = std::max<std::size_t>(1, samples.size() / maxSamples);
+  const bool gravity = accelerometer.size() == samples.size();
+  const double toHeading = 1.0 / (std::sqrt(2.0) * std::cos(dipDeg / kDeg));
+  double ss = 0, sw = 0;
+  for (std::size_t i = 0; i < samples.size(); i += stride) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    const Eigen::Vector3d fa = a.apply(samples[i]), fb = b.apply(samples[i]);
+    double e = 0;
+    if (gravity && accelerometer[i].norm() > 0) {
+      const Eigen::Vector3d n = accelerometer[i].normalized();
+      const Eigen::Vector3d ha = fa - n.dot(fa) * n, hb = fb - n.dot(fb) * n;
+      e = std::atan2(ha.cross(hb).dot(n), ha.dot(hb));
+    } else {
+      e = std::atan2(fa.cross(fb).norm(), fa.dot(fb)) * toHeading;
+    }
+    ss += w * e * e;
+    sw += w;
+  }
+  return sw > 0 ? std::sqrt(ss / sw) * kDeg : 0.0;
+}
+
 std::vector<int> regionsOf(const std::vector<Eigen::Vector3d>& samples,
                            const Eigen::Vector3d& centre) {
   std::vector<int> region(samples.size());
@@ -161,7 +187,8 @@ Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
 
 FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
                     FitModel model, const fit::RefineOptions& ro, const fit::Refined& refined,
-                    const Observability& obs, bool withSampleStatistics) {
+                    const Observability& obs, bool withSampleStatistics,
+                    const std::vector<bool>* excluded) {
   FitResult r;
   const fit::Shape shape = ro.shape;
   const int p = fit::parameterCount(shape);
@@ -183,12 +210,16 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
 
   // Residual and magnitude statistics (residual in det-pinned input units).
   std::vector<Eigen::Vector3d> calibrated;
+  std::vector<std::size_t> inlierIndex;  // samples judged: all but the rejected ones
   if (withSampleStatistics) {
     calibrated.reserve(samples.size());
     double sumRaw = 0, sumRaw2 = 0, sumCal = 0, sumCal2 = 0, ss = 0;
-    for (const auto& m : samples) {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (excluded && (*excluded)[i]) continue;
+      const Eigen::Vector3d& m = samples[i];
       const Eigen::Vector3d cal = r.calibration.apply(m);
       calibrated.push_back(cal);
+      inlierIndex.push_back(i);
       const double a = m.norm(), b = cal.norm();
       sumRaw += a;
       sumRaw2 += a * a;
@@ -196,7 +227,7 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
       sumCal2 += b * b;
       ss += (b - radius) * (b - radius);
     }
-    const double n = static_cast<double>(samples.size());
+    const double n = static_cast<double>(std::max<std::size_t>(calibrated.size(), 1));
     auto stdOf = [n](double s, double s2) {
       return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
     };
@@ -314,18 +345,15 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
   else if (r.predictedHeadingErrorDeg > 1.0)
     v.warnings.push_back("predicted heading error " + fmt(r.predictedHeadingErrorDeg, 2) +
                          " deg (1 sigma) from the fit covariance");
-  if (r.outliersDownweighted > 0)
-    v.warnings.push_back(std::to_string(r.outliersDownweighted) +
-                         " samples down-weighted as outliers by the robust fit");
   if (!options.accelerometer.empty()) {
     // Constant dip: the angle between field and gravity must not change with attitude.
     double s = 0, s2 = 0;
     std::size_t k = 0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const Eigen::Vector3d& a = options.accelerometer[i];
+    for (std::size_t j = 0; j < calibrated.size(); ++j) {
+      const Eigen::Vector3d& a = options.accelerometer[inlierIndex[j]];
       if (!(a.norm() > 0)) continue;
       const double d =
-          std::asin(std::clamp(calibrated[i].normalized().dot(-a.normalized()), -1.0, 1.0)) * kDeg;
+          std::asin(std::clamp(calibrated[j].normalized().dot(-a.normalized()), -1.0, 1.0)) * kDeg;
       s += d;
       s2 += d * d;
       ++k;

@@ -25,6 +25,18 @@ Observability assessObservability(const std::vector<Eigen::Vector3d>& samples,
 /// that `reference` maps onto a field of this dip.
 double headingDifferenceDeg(const Calibration& other, const Calibration& reference, double dipDeg);
 
+/// RMS heading difference (deg) between two calibrations over the recorded attitudes: for at
+/// most `maxSamples` samples (evenly strided, weighted), the angle between the two calibrated
+/// field directions. With `accelerometer` (one per sample) it is the exact heading difference:
+/// the angle between the fields' projections on the plane normal to gravity. Without, the
+/// direction difference e (perpendicular to the field) is taken as isotropic about it: heading
+/// = e . h / cos(dip) with h the horizontal normal, E[(e . h)^2] = |e|^2 / 2.
+double recordedHeadingDifferenceDeg(const Calibration& a, const Calibration& b,
+                                    const std::vector<Eigen::Vector3d>& samples,
+                                    const std::vector<double>& weights,
+                                    const std::vector<Eigen::Vector3d>& accelerometer,
+                                    double dipDeg, std::size_t maxSamples = 2000);
+
 /// Weights that keep clustered samples (a unit resting in one pose) from dominating the fit:
 /// samples in a coverage region holding more than `medianFactor` times the median count of the
 /// occupied regions share the weight of that many. Empty when every weight would be 1.
@@ -36,9 +48,11 @@ std::vector<int> regionsOf(const std::vector<Eigen::Vector3d>& samples,
 
 /// withSampleStatistics = false skips the pass over the samples (residual, spread, coverage,
 /// dip check): enough to compare candidates by their calibration and predicted heading error.
+/// `excluded` (one per sample, or nullptr): samples the robust fit rejected; the statistics and
+/// the verdict judge the others.
 FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
                     FitModel model, const fit::RefineOptions& refineOptions,
                     const fit::Refined& refined, const Observability& observability,
-                    bool withSampleStatistics = true);
+                    bool withSampleStatistics = true, const std::vector<bool>* excluded = nullptr);
 
 }  // namespace magcal

@@ -10,11 +10,19 @@ std::string FitResult::report() const {
   s.setf(std::ios::fixed);
   const std::string& u = calibration.unit;
   s.precision(3);
-  s << "Model: " << toString(model) << " (" << sampleCount << " samples, " << iterations
-    << " iterations, " << terminationReason << ")\n";
+  if (model == FitModel::Keep)
+    s << "Model: keep the current calibration (" << sampleCount << " samples judged)\n";
+  else
+    s << "Model: " << toString(model) << " (" << sampleCount << " samples, " << iterations
+      << " iterations, " << terminationReason << ")\n";
   for (const auto& c : candidates)
-    s << "  candidate " << toString(c.model) << ": held-out " << c.heldOutRms << " " << u
-      << ", train " << c.trainRms << " " << u << (c.chosen ? "  <- " : "  ") << c.note << "\n";
+    s << "  candidate " << toString(c.model) << (c.gyroscopePrior ? "+gyro" : "") << ": held-out "
+      << c.heldOutRms << " " << u << ", train " << c.trainRms << " " << u << ", heading change "
+      << c.headingChangeDeg << " deg" << (c.chosen ? "  <- " : "  ") << c.note << "\n";
+  s << "Robust fit: " << (rejection.robust ? "yes" : "no") << " (" << rejection.robustWhy
+    << "); rejected " << rejection.count << " samples (" << 100.0 * rejection.fraction
+    << " %, warn above " << 100.0 * rejection.warnAbove << " %, fail above "
+    << 100.0 * rejection.failAbove << " %)\n";
   const auto& b = calibration.hardIron;
   const auto& sb = uncertainty.hardIron;
   s << "Hard iron: (" << b.x() << ", " << b.y() << ", " << b.z() << ") +- (" << sb.x() << ", "
@@ -48,7 +56,9 @@ std::string FitResult::report() const {
     << " %, variance " << coverage.variancePercent << " %, wobble " << coverage.wobblePercent
     << " %, fit error " << coverage.fitErrorPercent << " %\n";
   s.precision(3);
-  s << "Predicted heading error (1 sigma): " << predictedHeadingErrorDeg << " deg\n";
+  s << "Predicted heading error (1 sigma): " << predictedHeadingErrorDeg << " deg (noise "
+    << heading.noiseDeg << ", coverage " << heading.coverageDeg << ", model " << heading.modelDeg
+    << ")\n";
   if (const auto& a = accelerometerAlignment; a.used) {
     s.precision(2);
     s << "Accelerometer (joint dip fit): dip " << a.dipDeg << " +- " << a.dipSigmaDeg
@@ -59,7 +69,9 @@ std::string FitResult::report() const {
       << a.verticalSigma << ", horizontal " << a.horizontalSigma << " " << u << "\n";
     s.precision(3);
   }
-  s << "Verdict: " << (verdict.pass ? "PASS" : "FAIL") << "\n";
+  s << "Verdict: "
+    << (verdict.summary.empty() ? std::string(verdict.pass ? "PASS" : "FAIL") : verdict.summary)
+    << "\n";
   for (const auto& r : verdict.reasons) s << "  reason: " << r << "\n";
   for (const auto& w : verdict.warnings) s << "  warning: " << w << "\n";
   return s.str();

@@ -326,19 +326,21 @@ CrossValidation crossValidateP(const SampleColumns& c, const Refined& fit,
   const double clip = options.robust ? 3.0 * fit.robustScale : INFINITY;
   std::vector<double> held(c.size()), train(c.size());
   absResiduals(c, 0, c.size(), fit.theta, options.shape, train.data());
+  std::vector<Theta> leaveFoldOut;
   for (int k = 0; k < foldCount; ++k) {
     const Eigen::Matrix<double, P, P> hk = perFold[k].h.template selfadjointView<Eigen::Lower>();
     const Eigen::Matrix<double, P, P> rest = total - hk;
     Theta theta = fit.theta;
     theta.head<P>() += rest.ldlt().solve(perFold[k].g);
     absResiduals(c, c.foldBegin[k], c.foldBegin[k + 1], theta, options.shape, held.data());
+    leaveFoldOut.push_back(theta);
   }
   using Column = Eigen::Map<const Eigen::ArrayXd>;
   const auto n = static_cast<Eigen::Index>(c.size());
   const Column heldR(held.data(), n), trainR(train.data(), n), sw(c.weight.data(), n);
   const double wsum = sw.sum();
   return {std::sqrt((sw * heldR.min(clip).square()).sum() / wsum),
-          std::sqrt((sw * trainR.min(clip).square()).sum() / wsum)};
+          std::sqrt((sw * trainR.min(clip).square()).sum() / wsum), std::move(leaveFoldOut)};
 }
 
 }  // namespace

@@ -92,6 +92,9 @@ Refined refine(const std::vector<Eigen::Vector3d>& samples, const Theta& start,
 struct CrossValidation {
   double heldOutRms = 0.0;
   double trainRms = 0.0;
+  /// theta_-k of every fold: the fit without that fold's directions (jackknife of anything
+  /// derived from theta, e.g. the heading: coverage error the covariance does not see).
+  std::vector<Theta> leaveFoldOut;
 };
 CrossValidation crossValidate(const SampleColumns& columns, const Refined& fit,
                               const RefineOptions& options);

@@ -111,6 +111,47 @@ void readAlignment(const Reader& r, const json& j, FitResult& f) {
     r.fail(k, "sigmas must be non-negative and correlation times at least 1");
 }
 
+json rejectionJson(const RejectionSummary& x) {
+  json ranges = json::array();
+  for (const auto& g : x.ranges) ranges.push_back({g.begin, g.end, g.samples});
+  return {{"robust", x.robust},
+          {"robust_reason", x.robustWhy},
+          {"tail_fraction", x.tailFraction},
+          {"count", x.count},
+          {"fraction", x.fraction},
+          {"warn_above", x.warnAbove},
+          {"fail_above", x.failAbove},
+          {"range_unit", x.rangesInSeconds ? "s" : "sample"},
+          {"ranges", ranges}};
+}
+
+void readRejection(Reader& r, const json& j, RejectionSummary& x) {
+  const std::string k = "rejection";
+  if (!j.is_object()) r.fail(k, "expected an object");
+  if (j.contains("robust")) x.robust = r.boolean(j["robust"], k + ".robust");
+  if (j.contains("robust_reason")) x.robustWhy = r.string(j["robust_reason"], k + ".robust_reason");
+  x.tailFraction = r.optionalNumber(j, "tail_fraction").value_or(0.0);
+  x.count = static_cast<std::size_t>(r.optionalNumber(j, "count").value_or(0.0));
+  x.fraction = r.optionalNumber(j, "fraction").value_or(0.0);
+  x.warnAbove = r.optionalNumber(j, "warn_above").value_or(x.warnAbove);
+  x.failAbove = r.optionalNumber(j, "fail_above").value_or(x.failAbove);
+  if (!(x.fraction >= 0 && x.fraction <= 1 && x.warnAbove >= 0 && x.warnAbove <= x.failAbove &&
+        x.failAbove <= 1))
+    r.fail(k, "fractions must lie in 0..1 with warn_above <= fail_above");
+  if (j.contains("range_unit"))
+    x.rangesInSeconds = r.string(j["range_unit"], k + ".range_unit") == "s";
+  if (j.contains("ranges")) {
+    if (!j["ranges"].is_array())
+      r.fail(k + ".ranges", "expected an array of [begin, end, samples]");
+    for (const auto& g : j["ranges"]) {
+      if (!g.is_array() || g.size() != 3 || !g[0].is_number() || !g[1].is_number() ||
+          !g[2].is_number())
+        r.fail(k + ".ranges", "expected an array of [begin, end, samples]");
+      x.ranges.push_back({g[0].get<double>(), g[1].get<double>(), g[2].get<std::size_t>()});
+    }
+  }
+}
+
 }  // namespace
 
 json toJson(const CalibrationFile& file) {
@@ -148,7 +189,11 @@ json toJson(const CalibrationFile& file) {
                       {"soft_iron", mat(u.softIron)},
                       {"field_strength", u.fieldStrength},
                       {"covariance", cov},
-                      {"predicted_heading_error_deg", f.predictedHeadingErrorDeg}};
+                      {"predicted_heading_error_deg", f.predictedHeadingErrorDeg},
+                      {"predicted_heading_parts_deg",
+                       {{"noise", f.heading.noiseDeg},
+                        {"coverage", f.heading.coverageDeg},
+                        {"model", f.heading.modelDeg}}}};
   j["physical"] = {
       {"scale", vec(p.scale)},
       {"nonorthogonality_deg", {{"alpha", p.alphaDeg}, {"beta", p.betaDeg}, {"gamma", p.gammaDeg}}},
@@ -170,15 +215,23 @@ json toJson(const CalibrationFile& file) {
         {"residual_sigma", {{"vertical", a.verticalSigma}, {"horizontal", a.horizontalSigma}}},
         {"correlation_samples",
          {{"vertical", a.verticalCorrelation}, {"horizontal", a.horizontalCorrelation}}}};
-  j["verdict"] = {
-      {"pass", f.verdict.pass}, {"reasons", f.verdict.reasons}, {"warnings", f.verdict.warnings}};
+  j["verdict"] = {{"pass", f.verdict.pass},
+                  {"summary", f.verdict.summary},
+                  {"reasons", f.verdict.reasons},
+                  {"warnings", f.verdict.warnings}};
+  j["rejection"] = rejectionJson(f.rejection);
   json candidates = json::array();
   for (const auto& m : f.candidates)
     candidates.push_back({{"model", toString(m.model)},
                           {"held_out_rms", m.heldOutRms},
                           {"train_rms", m.trainRms},
                           {"chosen", m.chosen},
-                          {"note", m.note}});
+                          {"note", m.note},
+                          {"gyroscope_prior", m.gyroscopePrior},
+                          {"heading_change_deg", m.headingChangeDeg},
+                          {"heading_sigma_deg", m.headingSigmaDeg},
+                          {"heading_bias_deg", m.headingBiasDeg},
+                          {"expected_heading_error_deg", m.expectedHeadingErrorDeg}});
   j["candidates"] = candidates;
   j["solver"] = {{"iterations", f.iterations},
                  {"termination", f.terminationReason},
@@ -217,7 +270,7 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
   try {
     f.model = fitModelFromString(r.string(r.get(j, "model", ""), "model"));
   } catch (const std::invalid_argument&) {
-    r.fail("model", "expected sphere, diag, full or auto");
+    r.fail("model", "expected sphere, diag, full, auto or keep");
   }
   f.calibration.hardIron = r.vec3(r.get(j, "hard_iron", ""), "hard_iron");
   f.calibration.softIron = r.mat3(r.get(j, "soft_iron", ""), "soft_iron");
@@ -268,6 +321,13 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
     }
   }
   f.predictedHeadingErrorDeg = r.optionalNumber(u, "predicted_heading_error_deg").value_or(0.0);
+  if (u.contains("predicted_heading_parts_deg")) {
+    const auto& h = u["predicted_heading_parts_deg"];
+    f.heading.noiseDeg = r.number(h, "noise", "uncertainty.predicted_heading_parts_deg");
+    f.heading.coverageDeg = r.number(h, "coverage", "uncertainty.predicted_heading_parts_deg");
+    f.heading.modelDeg = r.number(h, "model", "uncertainty.predicted_heading_parts_deg");
+    f.heading.totalDeg = f.predictedHeadingErrorDeg;
+  }
   const auto& p = r.get(j, "physical", "");
   f.physical.scale = r.vec3(r.get(p, "scale", "physical"), "physical.scale");
   const auto& no = r.get(p, "nonorthogonality_deg", "physical");
@@ -292,6 +352,8 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
   f.verdict.pass = r.boolean(r.get(v, "pass", "verdict"), "verdict.pass");
   f.verdict.reasons = r.strings(r.get(v, "reasons", "verdict"), "verdict.reasons");
   if (v.contains("warnings")) f.verdict.warnings = r.strings(v["warnings"], "verdict.warnings");
+  if (v.contains("summary")) f.verdict.summary = r.string(v["summary"], "verdict.summary");
+  if (j.contains("rejection")) readRejection(r, j["rejection"], f.rejection);
   if (j.contains("candidates")) {
     if (!j["candidates"].is_array()) r.fail("candidates", "expected an array");
     for (const auto& c : j["candidates"]) {
@@ -300,12 +362,18 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
         m.model =
             fitModelFromString(r.string(r.get(c, "model", "candidates[]"), "candidates[].model"));
       } catch (const std::invalid_argument&) {
-        r.fail("candidates[].model", "expected sphere, diag, full or auto");
+        r.fail("candidates[].model", "expected sphere, diag, full, auto or keep");
       }
       m.heldOutRms = r.number(c, "held_out_rms", "candidates[]");
       m.trainRms = r.number(c, "train_rms", "candidates[]");
       m.chosen = r.boolean(r.get(c, "chosen", "candidates[]"), "candidates[].chosen");
       if (c.contains("note")) m.note = r.string(c["note"], "candidates[].note");
+      if (c.contains("gyroscope_prior"))
+        m.gyroscopePrior = r.boolean(c["gyroscope_prior"], "candidates[].gyroscope_prior");
+      m.headingChangeDeg = r.optionalNumber(c, "heading_change_deg").value_or(0.0);
+      m.headingSigmaDeg = r.optionalNumber(c, "heading_sigma_deg").value_or(0.0);
+      m.headingBiasDeg = r.optionalNumber(c, "heading_bias_deg").value_or(0.0);
+      m.expectedHeadingErrorDeg = r.optionalNumber(c, "expected_heading_error_deg").value_or(0.0);
       f.candidates.push_back(m);
     }
   }

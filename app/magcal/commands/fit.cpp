@@ -38,7 +38,7 @@ void scaleOutput(FitResult& result, double s) {
 
 int runFit(const std::vector<std::string>& argv) {
   const Arguments args(argv, {"--model", "--location", "--date", "-o", "--output", "--wmm-file"},
-                       {"--robust", "--json"});
+                       {"--robust", "--no-robust", "--json"});
   args.requirePositional(1, "one INPUT file");
   const std::string input = args.positional()[0];
   const std::string output = args.value("-o").value_or(args.value("--output").value_or(""));
@@ -47,9 +47,13 @@ int runFit(const std::vector<std::string>& argv) {
   try {
     options.model = fitModelFromString(args.value("--model", "auto"));
   } catch (const std::invalid_argument&) {
-    throw UsageError("option --model: expected auto, sphere, diag or full");
+    throw UsageError("option --model: expected auto, sphere, diag, full or keep");
   }
-  options.robust = args.flag("--robust");
+  if (args.flag("--robust") && args.flag("--no-robust"))
+    throw UsageError("options --robust and --no-robust exclude each other");
+  // Unset: robust when the residuals show heavy tails (core/calibration/robust_screen.h).
+  if (args.flag("--robust")) options.robust = true;
+  if (args.flag("--no-robust")) options.robust = false;
   const auto expected = expectedField(args);
 
   const std::string bytes = io::readTextFile(input);
@@ -70,7 +74,7 @@ int runFit(const std::vector<std::string>& argv) {
   io::CalibrationFile file;
   file.fit = fitCalibration(data.mag, options);
   file.fit.calibration.unit = data.unit;
-  file.robust = options.robust;
+  file.robust = file.fit.rejection.robust;
   std::vector<std::string> notes;
   double scale = 1.0;  // input unit -> uT, folded into W and R
   if (toMicrotesla) {
@@ -129,12 +133,14 @@ int runFit(const std::vector<std::string>& argv) {
 
 MAGCAL_REGISTER_COMMAND(Command{
     "fit", "fit a magnetometer calibration to a recording",
-    "usage: magcal fit INPUT [--model auto|sphere|diag|full] [--robust]\n"
+    "usage: magcal fit INPUT [--model auto|sphere|diag|full|keep] [--robust|--no-robust]\n"
     "                  [--location LAT,LON[,ALT_M]] [--date YYYY-MM-DD] -o CAL.json [--json]\n"
     "  INPUT: CSV with a header naming the field columns (mx,my,mz / mag_x,... / x,y,z /\n"
     "  \"Magnetometer X (uT)\" ...), Magneto's 'x y z' text, or a MotionCal Raw: log.\n"
     "  --location/--date: expected field from WMM2025 for the verdict, and to scale output\n"
     "  to uT when the input unit is unknown. --json prints the calibration file on stdout.\n"
+    "  --robust / --no-robust: always / never the robust fit (default: when the residuals\n"
+    "  show heavy tails). --model keep: only judge the current calibration.\n"
     "  Exit status: 0 verdict pass, 1 verdict fail (CAL.json still written), 2 bad input,\n"
     "  64 usage.",
     runFit});

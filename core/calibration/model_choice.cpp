@@ -1,0 +1,192 @@
+#include "core/calibration/model_choice.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/calibration/fit_quality.h"
+
+namespace magcal {
+namespace {
+
+fit::Shape shapeOf(FitModel m) {
+  switch (m) {
+    case FitModel::Sphere:
+      return fit::Shape::Sphere;
+    case FitModel::Diagonal:
+      return fit::Shape::Diagonal;
+    default:
+      return fit::Shape::Full;
+  }
+}
+
+// The applied calibration of theta: det W = 1, R the overall scale (as summarise()).
+Calibration calibrationOf(const fit::Theta& theta, fit::Shape shape, const std::string& unit) {
+  const Eigen::Matrix3d w0 = fit::softIronOf(theta, shape);
+  const double c = 1.0 / std::cbrt(w0.determinant());
+  Calibration cal;
+  cal.hardIron = theta.head<3>();
+  cal.softIron = c * w0;
+  cal.fieldStrength = c * theta(3);
+  cal.unit = unit;
+  return cal;
+}
+
+// Jackknife over the K direction-region folds: var = (K - 1)/K sum_k d_k^2, d_k the RMS
+// level-heading difference between the fit without fold k and the fit on all of them.
+double jackknifeHeadingDeg(const std::vector<fit::Theta>& leaveFoldOut, fit::Shape shape,
+                           const Calibration& all, const HeadingProbe& probe) {
+  if (leaveFoldOut.size() < 2) return 0.0;
+  double ss = 0;
+  for (const auto& theta : leaveFoldOut) {
+    const double d = probe(calibrationOf(theta, shape, all.unit), all);
+    ss += d * d;
+  }
+  const double k = static_cast<double>(leaveFoldOut.size());
+  return std::sqrt((k - 1) / k * ss);
+}
+
+std::string fmt(double v, int precision = 3) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", precision, v);
+  return text;
+}
+
+std::string nameOf(const Candidate& c) {
+  return c.keep() ? "keep" : toString(c.model) + (c.gyroscopePrior ? "+gyro" : "");
+}
+
+}  // namespace
+
+double Candidate::sigmaDeg() const { return std::hypot(noiseSigmaDeg, coverageSigmaDeg); }
+
+Candidate keepCandidate(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                        const FitContext& context) {
+  Candidate c;
+  c.model = FitModel::Keep;
+  c.calibration = options.current.value_or(Calibration{});
+  c.calibration.unit = options.unit;
+  const bool identity = !options.current.has_value();
+  double sum = 0, sumW = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double w = context.weights.empty() ? 1.0 : context.weights[i];
+    sum += w * c.calibration.apply(samples[i]).norm();
+    sumW += w;
+  }
+  if (identity) c.calibration.fieldStrength = sum / sumW;
+  double ss = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double w = context.weights.empty() ? 1.0 : context.weights[i];
+    const double r = c.calibration.apply(samples[i]).norm() - c.calibration.fieldStrength;
+    ss += w * r * r;
+  }
+  // Nothing is estimated from held-out directions (R does not change heading).
+  c.heldOutRms = c.trainRms = std::sqrt(ss / sumW);
+  return c;
+}
+
+Candidate fitCandidate(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                       const FitContext& context, FitModel model, bool gyroscopePrior) {
+  Candidate c;
+  c.model = model;
+  c.gyroscopePrior = gyroscopePrior;
+  fit::RefineOptions& ro = c.options;
+  ro = context.base;
+  ro.shape = shapeOf(model);
+  ro.folds = &context.folds;
+  ro.foldCount = kFitFolds;
+  if (gyroscopePrior && context.gyroPriors) {
+    ro.priors.mean.head<3>() = context.gyroPriors->mean.head<3>();
+    ro.priors.sigma.head<3>() = context.gyroPriors->sigma.head<3>();
+    if (ro.reportedPriors) {
+      ro.reportedPriors->mean.head<3>() = ro.priors.mean.head<3>();
+      ro.reportedPriors->sigma.head<3>() = ro.priors.sigma.head<3>();
+    }
+  }
+  const EllipsoidEstimate& start = startOf(context, model);
+  c.refined = fit::refine(context.columns, fit::thetaFrom(start, ro.shape), ro);
+  const fit::CrossValidation cv = fit::crossValidate(context.columns, c.refined, ro);
+  c.heldOutRms = cv.heldOutRms;
+  c.trainRms = cv.trainRms;
+  const FitResult s =
+      summarise(samples, options, model, ro, c.refined, context.observability, false);
+  c.calibration = s.calibration;
+  c.noiseSigmaDeg = s.predictedHeadingErrorDeg;
+  c.coverageSigmaDeg = jackknifeHeadingDeg(cv.leaveFoldOut, ro.shape, c.calibration,
+                                           headingProbe(samples, options, context));
+  return c;
+}
+
+HeadingProbe headingProbe(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                          const FitContext& context) {
+  const double dip = options.expectedDipDeg.value_or(60.0);
+  return [&samples, &options, &context, dip](const Calibration& a, const Calibration& b) {
+    return recordedHeadingDifferenceDeg(a, b, samples, context.weights, options.accelerometer, dip);
+  };
+}
+
+Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& heading,
+                       bool narrowTilt, double gapsPercent) {
+  const double gain = gapsPercent > kSparseGapsPercent ? kSparseReferenceGain : kReferenceGain;
+  // Reference: the magnetometer-only fit with the lowest held-out residual, simplest first
+  // (on narrow tilt richest first).
+  std::size_t ref = candidates.size();
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (!candidates[i].keep() && !candidates[i].gyroscopePrior) order.push_back(i);
+  if (narrowTilt) std::reverse(order.begin(), order.end());
+  for (std::size_t i : order)
+    if (ref == candidates.size() ||
+        candidates[i].heldOutRms < (1.0 - gain) * candidates[ref].heldOutRms)
+      ref = i;
+  std::size_t keep = candidates.size();
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (candidates[i].keep()) keep = i;
+  if (ref == candidates.size()) return {keep == candidates.size() ? 0 : keep, ref};
+  const Candidate& r = candidates[ref];
+  const double sRef2 = r.sigmaDeg() * r.sigmaDeg();
+  std::size_t chosen = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    Candidate& c = candidates[i];
+    const double s2 = c.sigmaDeg() * c.sigmaDeg();
+    const double d = i == ref ? 0.0 : heading(c.calibration, r.calibration);
+    c.biasDeg = std::sqrt(std::max(0.0, d * d - std::max(0.0, sRef2 - s2)));
+    c.expectedErrorDeg = std::sqrt(s2 + c.biasDeg * c.biasDeg);
+    if (keep < candidates.size())
+      c.changeDeg = heading(c.calibration, candidates[keep].calibration);
+    if (c.expectedErrorDeg < candidates[chosen].expectedErrorDeg) chosen = i;
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    Candidate& c = candidates[i];
+    std::string why = "expected heading error " + fmt(c.expectedErrorDeg) + " deg (sigma " +
+                      fmt(c.sigmaDeg()) + ", bias " + fmt(c.biasDeg) + " against " + nameOf(r) +
+                      ")";
+    if (i == ref) why += "; reference: lowest held-out residual";
+    c.note = (i == chosen ? "chosen: " : "refused: ") + why;
+  }
+  return {chosen, ref};
+}
+
+std::vector<ModelCandidate> reportRows(const std::vector<Candidate>& candidates,
+                                       std::size_t chosen) {
+  std::vector<ModelCandidate> rows;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const Candidate& c = candidates[i];
+    ModelCandidate m;
+    m.model = c.model;
+    m.heldOutRms = c.heldOutRms;
+    m.trainRms = c.trainRms;
+    m.chosen = i == chosen;
+    m.note = c.note;
+    m.gyroscopePrior = c.gyroscopePrior;
+    m.headingChangeDeg = c.changeDeg;
+    m.headingSigmaDeg = c.sigmaDeg();
+    m.headingBiasDeg = c.biasDeg;
+    m.expectedHeadingErrorDeg = c.expectedErrorDeg;
+    rows.push_back(m);
+  }
+  return rows;
+}
+
+}  // namespace magcal

@@ -1,0 +1,86 @@
+#pragma once
+// The candidates of fitCalibration() and the one rule that chooses among them.
+//
+// Candidates: keep the current calibration; sphere, diag and full, each also with the
+// gyroscope's centre prior when the gyroscope determined one. Every fitted candidate carries
+// its held-out residual (direction-region cross-validation) and the 1-sigma of its level
+// heading from noise (covariance) and coverage (jackknife over the held-out folds: how much
+// heading moves when a fifth of the directions is left out).
+//
+// Rule (heading is what the calibration is for): the reference is the magnetometer-only model
+// with the lowest held-out residual (a richer one must be 1 % lower). Against it every
+// candidate's heading bias is estimated as the part of its heading difference to the
+// reference that the reference's own uncertainty does not explain, bias^2 = max(0, D^2 -
+// max(0, s_ref^2 - s^2)) (nested fits on the same data: the difference has the variance
+// s_ref^2 - s^2). The candidate with the smallest expected heading error sqrt(s^2 + bias^2)
+// is chosen, the simpler one on a tie, so "keep" (s = 0) wins unless the data show a heading
+// change beyond the new calibration's uncertainty. The same rule with or without IMU columns:
+// they only add candidates (gyroscope) or tighten a candidate's sigma.
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/calibration/fit.h"
+#include "core/calibration/fit_context.h"
+#include "core/calibration/geometric_fit.h"
+
+namespace magcal {
+
+/// A richer model becomes the reference only when its held-out residual is this much lower:
+/// the direction-region CV of two equally good models differs by about 0.3 % between seeds
+/// (simulated tumble, 20 seeds), so 1 % is a clear gain, not fold noise.
+constexpr double kReferenceGain = 0.01;
+/// With more than this MotionCal gaps figure (MotionCal wants < 15 %) a richer model
+/// extrapolates into directions it has not seen, and the held-out folds (regions) hold few of
+/// those: the gain needed to become the reference is then kSparseReferenceGain. Chosen in the
+/// first session on BROAD 32 (gaps 55 %, full 4 % lower held-out but 1.23x against the
+/// sphere's 1.11x); held out: 33 (47 %), 34 (39 %), 06 (42 %).
+constexpr double kSparseGapsPercent = 40.0;
+constexpr double kSparseReferenceGain = 0.10;
+
+struct Candidate {
+  FitModel model = FitModel::Keep;
+  bool gyroscopePrior = false;
+  fit::RefineOptions options;
+  fit::Refined refined;
+  Calibration calibration;
+  double heldOutRms = 0.0, trainRms = 0.0;
+  double noiseSigmaDeg = 0.0, coverageSigmaDeg = 0.0;
+  double biasDeg = 0.0, expectedErrorDeg = 0.0, changeDeg = 0.0;
+  std::string note;
+  [[nodiscard]] double sigmaDeg() const;
+  [[nodiscard]] bool keep() const { return model == FitModel::Keep; }
+};
+
+/// The current calibration (options.current, else identity with R = mean |m|), judged by the
+/// same residual; it estimates nothing, so its sigma is 0.
+Candidate keepCandidate(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                        const FitContext& context);
+
+/// One fitted model, with its cross-validation and heading sigmas.
+Candidate fitCandidate(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                       const FitContext& context, FitModel model, bool gyroscopePrior);
+
+/// RMS heading difference (deg) of two calibrations over the recorded attitudes
+/// (recordedHeadingDifferenceDeg: with the accelerometer exact, without isotropic).
+using HeadingProbe = std::function<double(const Calibration&, const Calibration&)>;
+HeadingProbe headingProbe(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                          const FitContext& context);
+
+struct Choice {
+  std::size_t chosen = 0;
+  std::size_t reference = 0;  ///< == candidates.size() when no model was fitted
+};
+/// Fills bias, expected error, change and every note. `narrowTilt`: the reference is the
+/// richest (prior-held) model unless a simpler one is kReferenceGain better on held-out data,
+/// since there the simpler models' soft-iron bias shows in heading far more than in the
+/// residual (tilt30 seed 1: diag and full equal on held-out data, heading 0.52 vs 0.24 deg).
+Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& heading,
+                       bool narrowTilt, double gapsPercent);
+
+/// The report rows (ModelCandidate) of the candidates.
+std::vector<ModelCandidate> reportRows(const std::vector<Candidate>& candidates,
+                                       std::size_t chosen);
+
+}  // namespace magcal
