@@ -91,6 +91,8 @@ void judgeHeading(FitResult& r) {
   // A calibration exists to give heading: limits as in fit_quality.cpp, now on the total.
   constexpr double kFailDeg = 2.0, kWarnDeg = 1.0;
   const double noise = r.heading.noiseDeg, total = r.heading.totalDeg;
+  for (const auto& reason : r.verdict.reasons)
+    if (reason.rfind("heading not determined", 0) == 0) return;  // said by summarise()
   if (total > kFailDeg && noise <= kFailDeg)
     r.verdict.reasons.push_back(
         "heading not determined by these samples: predicted heading error " + fmt(total, 2) +
@@ -145,8 +147,13 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   if (options.cancelled && options.cancelled()) throw std::runtime_error("cancelled");
 
   // Robust by default: heavy tails in the algebraic fit's residuals switch the M-estimator on.
+  // The joint dip fit (narrow tilt with an accelerometer) weighs samples itself (dynamic
+  // acceleration, its own mild Cauchy loss), so it is robust only when asked.
+  const Observability& obs = context.observability;
+  const bool dipFit = obs.narrow() && !obs.planar() && !options.accelerometer.empty() &&
+                      options.model != FitModel::Keep;
   const TailScreen tails = screenTails(samples, context.full);
-  const bool robust = options.robust.value_or(tails.heavy);
+  const bool robust = options.robust.value_or(tails.heavy && !dipFit);
   context.base.robust = robust;
   RejectionSummary rejection;
   rejection.robust = robust;
@@ -161,7 +168,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   HeadingProbe heading = headingProbe(samples, options, context);
   Choice choice =
       chooseCandidate(candidates, heading, context.observability.narrow(), context.gapsPercent);
-  if (robust && !candidates[choice.chosen].keep()) {
+  if (robust && !dipFit && !candidates[choice.chosen].keep()) {
     // Samples the robust fit rejects (outliers, transient windows) are left out of a second
     // pass, so they shape neither the fit nor the choice.
     const Rejection first =
@@ -181,8 +188,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   // Narrow tilt with an accelerometer: the joint fit with the constant dip replaces the
   // anchored magnetometer-only one (dip_calibration.h).
   std::string dipNote;
-  const Observability& obs = context.observability;
-  if (obs.narrow() && !obs.planar() && !options.accelerometer.empty() && !c.keep()) {
+  if (dipFit) {
     DipCandidates dc;
     std::vector<ModelCandidate> rows;
     const Candidate* richest = nullptr;

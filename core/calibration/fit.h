@@ -128,8 +128,12 @@ struct RejectionSummary {
   double tailFraction = 0;  ///< outliers in the first (algebraic) fit's residuals
   std::size_t count = 0;
   double fraction = 0.0;
-  double warnAbove = 0.05;  ///< rejected fraction that warns (stored with the calibration)
-  double failAbove = 0.20;  ///< rejected fraction that fails
+  /// Rejected fraction that warns / fails (stored with the calibration). The limits are meant
+  /// as 5 % / 20 % of disturbed samples; disturbances that leave |B| unchanged cannot be seen,
+  /// and on simulated gross outliers (30 uT, random direction) 85-90 % of the disturbed samples
+  /// are rejected (5 %: 4.5 %, 25 %: 21.3 %, 20 seeds), so the fail limit is 0.875 x 20 %.
+  double warnAbove = 0.05;
+  double failAbove = 0.175;
   bool rangesInSeconds = false;
   std::vector<RejectedRange> ranges;  ///< longest first
 };

@@ -113,8 +113,10 @@ Candidate fitCandidate(const std::vector<Eigen::Vector3d>& samples, const FitOpt
       summarise(samples, options, model, ro, c.refined, context.observability, false);
   c.calibration = s.calibration;
   c.noiseSigmaDeg = s.predictedHeadingErrorDeg;
-  c.coverageSigmaDeg = jackknifeHeadingDeg(cv.leaveFoldOut, ro.shape, c.calibration,
-                                           headingProbe(samples, options, context));
+  const double jackknife = jackknifeHeadingDeg(cv.leaveFoldOut, ro.shape, c.calibration,
+                                               headingProbe(samples, options, context));
+  c.coverageSigmaDeg = std::sqrt(std::max(
+      0.0, jackknife * jackknife - kJackknifeNoiseRatio * c.noiseSigmaDeg * c.noiseSigmaDeg));
   return c;
 }
 
@@ -132,9 +134,13 @@ Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& h
   // Reference: the magnetometer-only fit with the lowest held-out residual, simplest first
   // (on narrow tilt richest first).
   std::size_t ref = candidates.size();
+  // With a gyroscope centre the reference comes from the gyroscope-informed fits: that centre
+  // is independent of coverage and shape, the bias a magnetometer-only reference would carry.
+  bool gyro = false;
+  for (const auto& c : candidates) gyro = gyro || c.gyroscopePrior;
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < candidates.size(); ++i)
-    if (!candidates[i].keep() && !candidates[i].gyroscopePrior) order.push_back(i);
+    if (!candidates[i].keep() && candidates[i].gyroscopePrior == gyro) order.push_back(i);
   if (narrowTilt) std::reverse(order.begin(), order.end());
   for (std::size_t i : order)
     if (ref == candidates.size() ||
@@ -150,12 +156,14 @@ Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& h
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Candidate& c = candidates[i];
     const double s2 = c.sigmaDeg() * c.sigmaDeg();
+    // Narrow tilt: only the reference (prior-held) and keep compete (see the header).
+    const bool competes = !narrowTilt || i == ref || c.keep();
     const double d = i == ref ? 0.0 : heading(c.calibration, r.calibration);
     c.biasDeg = std::sqrt(std::max(0.0, d * d - std::max(0.0, sRef2 - s2)));
     c.expectedErrorDeg = std::sqrt(s2 + c.biasDeg * c.biasDeg);
     if (keep < candidates.size())
       c.changeDeg = heading(c.calibration, candidates[keep].calibration);
-    if (c.expectedErrorDeg < candidates[chosen].expectedErrorDeg) chosen = i;
+    if (competes && c.expectedErrorDeg < candidates[chosen].expectedErrorDeg) chosen = i;
   }
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Candidate& c = candidates[i];

@@ -39,6 +39,12 @@ constexpr double kReferenceGain = 0.01;
 constexpr double kSparseGapsPercent = 40.0;
 constexpr double kSparseReferenceGain = 0.10;
 
+/// The jackknife responds to noise too: on simulated full spheres (tumble, N = 1000, 0.5 uT,
+/// where the covariance is honest: hard-iron z RMS 0.86) its variance is about 2.0x the
+/// covariance's heading variance (0.143 vs 0.099 deg on seed 1). Only the excess counts as
+/// coverage error: coverage^2 = max(0, jackknife^2 - kJackknifeNoiseRatio * noise^2).
+constexpr double kJackknifeNoiseRatio = 2.0;
+
 struct Candidate {
   FitModel model = FitModel::Keep;
   bool gyroscopePrior = false;

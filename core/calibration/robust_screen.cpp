@@ -34,21 +34,25 @@ std::vector<double> residualsOf(const std::vector<Eigen::Vector3d>& samples,
 }
 
 // Transients (a magnet passed, a motor started) last seconds and bend the field smoothly: each
-// sample may stay within a few sigma, but their run does not. A window of kTransientWindow
-// samples whose RMS residual exceeds kTransientFactor robust sigmas is rejected as a whole
-// (Gaussian noise: the RMS of 25 samples lies within +-0.3 sigma of sigma; 3 sigma is beyond
-// any noise).
+// sample may stay within 5 sigma, but their run does not. In a window of kTransientWindow
+// samples whose median absolute residual exceeds kTransientFactor robust sigmas (the median
+// ignores isolated spikes; for Gaussian noise it is 0.67 +- 0.17 sigma over 25 samples, so
+// 2 sigma is beyond noise), the samples beyond kTransientSampleSigmas are rejected too.
 constexpr std::size_t kTransientWindow = 25;
-constexpr double kTransientFactor = 3.0;
+constexpr double kTransientFactor = 2.0;
+constexpr double kTransientSampleSigmas = 3.0;
 
-std::vector<bool> transientWindows(const std::vector<double>& r, const Spread& s) {
+std::vector<bool> transientSamples(const std::vector<double>& r, const Spread& s) {
   std::vector<bool> flagged(r.size(), false);
+  std::vector<double> window(kTransientWindow);
   for (std::size_t begin = 0; begin + kTransientWindow <= r.size(); begin += kTransientWindow / 2) {
-    double ss = 0;
-    for (std::size_t i = begin; i < begin + kTransientWindow; ++i)
-      ss += (r[i] - s.median) * (r[i] - s.median);
-    if (std::sqrt(ss / kTransientWindow) > kTransientFactor * s.sigma)
-      for (std::size_t i = begin; i < begin + kTransientWindow; ++i) flagged[i] = true;
+    for (std::size_t i = 0; i < kTransientWindow; ++i)
+      window[i] = std::abs(r[begin + i] - s.median);
+    auto mid = window.begin() + kTransientWindow / 2;
+    std::nth_element(window.begin(), mid, window.end());
+    if (*mid > kTransientFactor * s.sigma)
+      for (std::size_t i = begin; i < begin + kTransientWindow; ++i)
+        flagged[i] = flagged[i] || std::abs(r[i] - s.median) > kTransientSampleSigmas * s.sigma;
   }
   return flagged;
 }
@@ -72,7 +76,7 @@ Rejection rejectedSamples(const std::vector<Eigen::Vector3d>& samples,
   const std::vector<double> r =
       residualsOf(samples, calibration.hardIron, calibration.softIron, calibration.fieldStrength);
   const Spread s = robustSpread(r);
-  const std::vector<bool> transient = transientWindows(r, s);
+  const std::vector<bool> transient = transientSamples(r, s);
   out.rejected.assign(samples.size(), false);
   const bool seconds = time.size() == samples.size();
   auto at = [&](std::size_t i) { return seconds ? time[i] : static_cast<double>(i + 1); };

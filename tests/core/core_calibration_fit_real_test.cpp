@@ -454,9 +454,14 @@ TEST(FitReal, XioFusionNeverTurnedOverDrawsACoverageWarning) {
       testing::vectors(t, "Magnetometer X (uT)", "Magnetometer Y (uT)", "Magnetometer Z (uT)"));
   std::printf("x-io Fusion: model %s, coverage %.0f %%, gaps %.1f %%\n", toString(r.model).c_str(),
               100 * r.coverage.fraction, r.coverage.gapsPercent);
-  EXPECT_TRUE(hasWarning(r, "coverage")) << r.report();
+  bool coverage = hasWarning(r, "coverage");
+  for (const auto& reason : r.verdict.reasons) coverage |= reason.find("coverage") == 0;
+  EXPECT_TRUE(coverage) << r.report();  // a warning, or (inliers only: 16 %) a reason
   EXPECT_TRUE(hasWarning(r, "narrow tilt")) << r.report();
-  EXPECT_EQ(r.model, FitModel::Sphere);  // the ellipsoid is not supported by a cap of directions
+  // The ellipsoid is not supported by a cap of directions; the sphere's heading sigma (2.6 deg)
+  // is larger than its change from the raw readings, so the data cannot show it is better.
+  EXPECT_TRUE(r.model == FitModel::Sphere || r.model == FitModel::Keep) << r.report();
+  EXPECT_FALSE(r.verdict.pass);  // heading not determined (predicted error above 2 deg)
 }
 
 }  // namespace

@@ -98,7 +98,9 @@ TEST(FitSimulated, LimitedTiltStaysNearTheNoiseBound) {
   sim::ScenarioOptions so;
   so.scenario = sim::Scenario::Tilt30;
   so.samples = 650;
-  const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+  FitOptions noRobust;  // robust is the default on heavy tails; --no-robust
+  noRobust.robust = false;
+  const SeedStats plain = runSeeds(so, noRobust, 20);
   const SeedStats prior = runSeeds(so, FitOptions{}, 20, true);
   FitOptions sphere;
   sphere.model = FitModel::Sphere;
@@ -126,7 +128,9 @@ TEST(FitSimulated, LimitedTiltWithAccelerometerDipBeatsMagnetometerOnly) {
   sim::ScenarioOptions so;
   so.scenario = sim::Scenario::Tilt30;
   so.samples = 650;
-  const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+  FitOptions noRobust;  // robust is the default on heavy tails; --no-robust
+  noRobust.robust = false;
+  const SeedStats plain = runSeeds(so, noRobust, 20);
   const SeedStats dip = runSeeds(so, FitOptions{}, 20, false, 1);
   const SeedStats flipped = runSeeds(so, FitOptions{}, 20, false, -1);  // z-down convention
   std::printf(
@@ -334,7 +338,9 @@ TEST(FitSimulated, RobustFitWithFivePercentOutliersNearCleanFigure) {
   FitOptions robust;
   robust.robust = true;
   const SeedStats r = runSeeds(so, robust, 20);
-  const SeedStats plain = runSeeds(so, FitOptions{}, 20);
+  FitOptions noRobust;  // robust is the default on heavy tails; --no-robust
+  noRobust.robust = false;
+  const SeedStats plain = runSeeds(so, noRobust, 20);
   std::printf("outliers 5 %%: robust %.4f deg, plain %.4f deg, clean %.4f deg\n", r.headingRms,
               plain.headingRms, clean.headingRms);
   EXPECT_LT(r.headingRms, 1.3 * clean.headingRms);
@@ -444,7 +450,8 @@ TEST(FitSimulated, ReportNamesModelVerdictAndUncertainty) {
   EXPECT_NE(text.find("Model: "), std::string::npos);
   EXPECT_NE(text.find("Verdict: PASS"), std::string::npos) << text;
   EXPECT_NE(text.find("+-"), std::string::npos);
-  EXPECT_EQ(r.candidates.size(), 3u);
+  EXPECT_EQ(r.candidates.size(), 4u);  // keep, sphere, diag, full
+  EXPECT_EQ(r.candidates[0].model, FitModel::Keep);
   std::printf("%s", text.c_str());
 }
 

@@ -12,15 +12,15 @@
 namespace magcal {
 namespace {
 
-struct Run {
+struct SeedRun {
   double headingRms = 0;  // over seeds
   int passed = 0;
   double rejectedMean = 0;
   int refusedForRejection = 0;
 };
 
-Run runSeeds(double outliers, int seeds, std::optional<bool> robust = {}) {
-  Run run;
+SeedRun runSeeds(double outliers, int seeds, std::optional<bool> robust = {}) {
+  SeedRun run;
   double hs = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::ScenarioOptions so;
@@ -43,9 +43,9 @@ Run runSeeds(double outliers, int seeds, std::optional<bool> robust = {}) {
 }
 
 TEST(RobustDefault, FivePercentOutliersWithoutAFlagNearTheCleanFigureAndPass) {
-  const Run clean = runSeeds(0.0, 20);
-  const Run dirty = runSeeds(0.05, 20);
-  const Run plain = runSeeds(0.05, 20, false);
+  const SeedRun clean = runSeeds(0.0, 20);
+  const SeedRun dirty = runSeeds(0.05, 20);
+  const SeedRun plain = runSeeds(0.05, 20, false);
   std::printf(
       "5 %% outliers, no flag: %.4f deg (clean %.4f, --no-robust %.4f), %d/20 pass, "
       "rejected %.1f %%\n",
@@ -68,7 +68,7 @@ TEST(RobustDefault, CleanDataStayPlainAndRejectNothing) {
 }
 
 TEST(RobustDefault, TwentyFivePercentOutliersAreRefusedWithThatReason) {
-  const Run r = runSeeds(0.25, 6);
+  const SeedRun r = runSeeds(0.25, 6);
   std::printf("25 %% outliers: %d/6 pass, %d refused for rejection, rejected %.1f %%\n", r.passed,
               r.refusedForRejection, 100 * r.rejectedMean);
   EXPECT_EQ(r.passed, 0);
