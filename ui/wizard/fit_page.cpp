@@ -163,6 +163,8 @@ void FitPage::finished() {
   report_->setPlainText(QString::fromStdString(r.report()));
   QString text = r.verdict.pass ? tr("<b style='color:#2ca02c'>PASS</b>")
                                 : tr("<b style='color:#d62728'>FAIL</b>");
+  if (r.verdict.pass && r.model == FitModel::Keep)
+    text += tr(" - no recalibration needed: keep the current calibration.");
   text += tr(" model %1, residual RMS %2 uT (%3 %), |B| %4 uT, predicted heading error %5 deg (1 "
              "sigma)")
               .arg(QString::fromStdString(toString(r.model)))
