@@ -236,3 +236,45 @@ TEST(CalibrationFileTest, FailedWriteLeavesNothingBehind) {
   EXPECT_THROW(writeFileAtomically((dir / "no/such/dir/x").string(), "x"), std::runtime_error);
   fs::remove_all(dir);
 }
+
+TEST(CalibrationFileTest, KeepRejectionAndHeadingPartsRoundTrip) {
+  const auto dir = tempDir();
+  const auto path = (dir / "keep.json").string();
+  auto original = sample();
+  original.fit.model = magcal::FitModel::Keep;
+  original.fit.verdict.pass = true;
+  original.fit.verdict.reasons.clear();
+  original.fit.verdict.summary = "PASS: no recalibration needed (keep the current calibration)";
+  original.fit.heading = {0.1, 0.2, 0.3, 0.374};
+  original.fit.predictedHeadingErrorDeg = 0.374;
+  auto& x = original.fit.rejection;
+  x.robust = true;
+  x.count = 30;
+  x.fraction = 0.03;
+  x.rangesInSeconds = true;
+  x.ranges = {{30.0, 32.9, 30}};
+  original.fit.candidates[0].headingChangeDeg = 1.5;
+  writeCalibrationFile(path, original);
+  const auto back = readCalibrationFile(path);
+  EXPECT_EQ(back.fit.model, magcal::FitModel::Keep);
+  EXPECT_EQ(back.fit.verdict.summary, original.fit.verdict.summary);
+  EXPECT_DOUBLE_EQ(back.fit.heading.coverageDeg, 0.2);
+  EXPECT_DOUBLE_EQ(back.fit.rejection.fraction, 0.03);
+  EXPECT_DOUBLE_EQ(back.fit.rejection.failAbove, 0.175);  // the limits travel with the file
+  ASSERT_EQ(back.fit.rejection.ranges.size(), 1u);
+  EXPECT_DOUBLE_EQ(back.fit.rejection.ranges[0].end, 32.9);
+  EXPECT_TRUE(back.fit.rejection.rangesInSeconds);
+  EXPECT_DOUBLE_EQ(back.fit.candidates[0].headingChangeDeg, 1.5);
+
+  // A broken limit is refused with the key named.
+  auto j = nlohmann::json::parse(std::ifstream(path));
+  j["rejection"]["warn_above"] = 0.5;
+  { std::ofstream(path) << j.dump(); }
+  try {
+    readCalibrationFile(path);
+    ADD_FAILURE() << "accepted warn_above > fail_above";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rejection"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
