@@ -17,8 +17,8 @@ namespace magcal {
 /// noise: 5.7e-7 of the samples, so on clean data of 1e5 samples about none).
 constexpr double kOutlierSigmas = 5.0;
 /// Heavy tails: more than this fraction of the residuals of the algebraic full fit are outliers.
-/// Measured: simulated tumble/tilt30 clean 0 of 1000 on 20 seeds; BROAD clean trials 01-06 at
-/// most 0.3 %; 5 % gross outliers 3.5-5 % (the algebraic fit is itself pulled by them).
+/// Measured: BROAD clean trials 01/03/04/06 0.00-0.11 %; simulated clean tumble: not triggered
+/// (5 seeds); 5 % gross outliers: the rejected share averages 4.5 % over 20 seeds, all robust.
 constexpr double kHeavyTailFraction = 0.01;
 
 struct TailScreen {

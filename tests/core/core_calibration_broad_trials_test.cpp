@@ -124,9 +124,12 @@ TEST_P(CleanTrial, NoWorseThanRawOrMotionCal) {
   const CleanCase& k = GetParam();
   double raw = 0;
   const Outcome a = cleanTrial(k.file, k.imu, FitModel::Auto, &raw);
-  std::printf("%.2s %s: raw %.3f, MotionCal %.2f, auto %s %.3f deg, predicted %.3f\n", k.file,
-              k.imu ? "with IMU" : "magnetometer only", raw, k.motionCal,
-              toString(a.fit.model).c_str(), a.heading, a.fit.predictedHeadingErrorDeg);
+  std::printf(
+      "%.2s %s: raw %.3f, MotionCal %.2f, auto %s %.3f deg, predicted %.3f; tails %.2f %% "
+      "(robust %d), rejected %.1f %%\n",
+      k.file, k.imu ? "with IMU" : "magnetometer only", raw, k.motionCal,
+      toString(a.fit.model).c_str(), a.heading, a.fit.predictedHeadingErrorDeg,
+      100 * a.fit.rejection.tailFraction, a.fit.rejection.robust, 100 * a.fit.rejection.fraction);
   // The helper's raw figure on the movement phase: 01 1.98 and 06 1.75 against the README's
   // 1.93 and 1.88 (its phase bounds differ); the goal uses the figure measured here.
   EXPECT_NEAR(raw, k.raw, 0.15);
