@@ -131,7 +131,8 @@ struct RejectionSummary {
   /// Rejected fraction that warns / fails (stored with the calibration). The limits are meant
   /// as 5 % / 20 % of disturbed samples; disturbances that leave |B| unchanged cannot be seen,
   /// and on simulated gross outliers (30 uT, random direction) 85-90 % of the disturbed samples
-  /// are rejected (5 %: 4.5 %, 25 %: 21.3 %, 20 seeds), so the fail limit is 0.875 x 20 %.
+  /// are rejected (5 %: 4.5 % over 20 seeds, 25 %: 21.2 % over 6), so the fail limit is 0.875 x 20
+  /// %.
   double warnAbove = 0.05;
   double failAbove = 0.175;
   bool rangesInSeconds = false;

@@ -27,9 +27,9 @@
 
 namespace magcal {
 
-/// A richer model becomes the reference only when its held-out residual is this much lower:
-/// the direction-region CV of two equally good models differs by about 0.3 % between seeds
-/// (simulated tumble, 20 seeds), so 1 % is a clear gain, not fold noise.
+/// A richer model becomes the reference only when its held-out residual is this much lower.
+/// Inherited from the earlier sphere-first rule (1 %), not re-measured here; on the BROAD clean
+/// trials the full model's held-out gain over the sphere is 2.7-13 % (01: 2.7 %, 03: 13 %).
 constexpr double kReferenceGain = 0.01;
 /// With more than this MotionCal gaps figure (MotionCal wants < 15 %) a richer model
 /// extrapolates into directions it has not seen, and the held-out folds (regions) hold few of
@@ -41,7 +41,8 @@ constexpr double kSparseReferenceGain = 0.10;
 
 /// The jackknife responds to noise too: on simulated full spheres (tumble, N = 1000, 0.5 uT,
 /// where the covariance is honest: hard-iron z RMS 0.86) its variance is about 2.0x the
-/// covariance's heading variance (0.143 vs 0.099 deg on seed 1). Only the excess counts as
+/// covariance's heading variance (0.143 vs 0.099 deg on seed 1; with the ratio, 40 seeds of the
+/// full fit predict 0.094 deg for an actual 0.095). Only the excess counts as
 /// coverage error: coverage^2 = max(0, jackknife^2 - kJackknifeNoiseRatio * noise^2).
 constexpr double kJackknifeNoiseRatio = 2.0;
 
