@@ -59,7 +59,7 @@ int runFit(const std::vector<std::string>& argv) {
       argv,
       {"--model", "--location", "--date", "-o", "--output", "--wmm-file", "--history", "--operator",
        "--station", "--device-model", "--device-serial", "--device-firmware", "--device-protocol"},
-      {"--robust", "--json"});
+      {"--robust", "--no-robust", "--json"});
   args.requirePositional(1, "one INPUT file");
   const std::string input = args.positional()[0];
   const std::string output = args.value("-o").value_or(args.value("--output").value_or(""));
@@ -68,9 +68,13 @@ int runFit(const std::vector<std::string>& argv) {
   try {
     options.model = fitModelFromString(args.value("--model", "auto"));
   } catch (const std::invalid_argument&) {
-    throw UsageError("option --model: expected auto, sphere, diag or full");
+    throw UsageError("option --model: expected auto, sphere, diag, full or keep");
   }
-  options.robust = args.flag("--robust");
+  if (args.flag("--robust") && args.flag("--no-robust"))
+    throw UsageError("options --robust and --no-robust exclude each other");
+  // Unset: robust when the residuals show heavy tails (core/calibration/robust_screen.h).
+  if (args.flag("--robust")) options.robust = true;
+  if (args.flag("--no-robust")) options.robust = false;
   const auto expected = expectedField(args);
   // Opened before the fit, so an unreachable database stops the run before any output.
   std::optional<history::HistoryStore> store;
@@ -94,7 +98,7 @@ int runFit(const std::vector<std::string>& argv) {
   io::CalibrationFile file;
   file.fit = fitCalibration(data.mag, options);
   file.fit.calibration.unit = data.unit;
-  file.robust = options.robust;
+  file.robust = file.fit.rejection.robust;
   std::vector<std::string> notes;
   double scale = 1.0;  // input unit -> uT, folded into W and R
   if (toMicrotesla) {
@@ -163,7 +167,7 @@ int runFit(const std::vector<std::string>& argv) {
 
 MAGCAL_REGISTER_COMMAND(Command{
     "fit", "fit a magnetometer calibration to a recording",
-    "usage: magcal fit INPUT [--model auto|sphere|diag|full] [--robust]\n"
+    "usage: magcal fit INPUT [--model auto|sphere|diag|full|keep] [--robust|--no-robust]\n"
     "                  [--location LAT,LON[,ALT_M]] [--date YYYY-MM-DD] -o CAL.json [--json]\n"
     "                  [--history DB [--device-serial S] [--device-model M]\n"
     "                   [--device-firmware F] [--device-protocol P] [--operator NAME]\n"
@@ -172,6 +176,8 @@ MAGCAL_REGISTER_COMMAND(Command{
     "  \"Magnetometer X (uT)\" ...), Magneto's 'x y z' text, or a MotionCal Raw: log.\n"
     "  --location/--date: expected field from WMM2025 for the verdict, and to scale output\n"
     "  to uT when the input unit is unknown. --json prints the calibration file on stdout.\n"
+    "  --robust / --no-robust: always / never the robust fit (default: when the residuals\n"
+    "  show heavy tails). --model keep: only judge the current calibration.\n"
     "  --history DB: records the fit in a calibration history (a SQLite file, created if\n"
     "  missing, or a postgresql:// URI / libpq keyword string; see 'magcal help history').\n"
     "  Operator and station default to $MAGCAL_OPERATOR / $USER and $MAGCAL_STATION / host name.\n"
