@@ -24,6 +24,7 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri  # GUI tests and screenshots without a display
   x11-utils                # xwininfo: the package test sees the installed workstation's window
   fonts-wqy-microhei       # CJK glyphs for the Simplified Chinese user interface
+  poppler-utils            # pdftoppm, pdftotext: the report test renders every PDF page
   clang libclang-rt-14-dev    # libFuzzer targets for the protocol codecs
 )
 

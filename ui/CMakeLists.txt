@@ -5,11 +5,15 @@ file(GLOB MAGCAL_UI_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
   ${CMAKE_CURRENT_SOURCE_DIR}/wizard/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wizard/*.h
   ${CMAKE_CURRENT_SOURCE_DIR}/live/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/live/*.h)
+# The report library (ui/report/, Qt Gui + Svg only) owns the Qt-free session reader, so the magcal
+# CLI can render reports without the widgets or VTK.
+add_subdirectory(report)
+list(REMOVE_ITEM MAGCAL_UI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/session_file.cpp)
 add_library(magcal_ui STATIC ${MAGCAL_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/ui/icons.qrc)
 set_target_properties(magcal_ui PROPERTIES AUTOMOC ON AUTORCC ON AUTOUIC ON)
 target_include_directories(magcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(magcal_ui PUBLIC
-  Qt5::Widgets Qt5::Charts Qt5::Concurrent Qt5::PrintSupport Qt5::Svg magcal_core
+  Qt5::Widgets Qt5::Charts Qt5::Concurrent Qt5::PrintSupport Qt5::Svg magcal_report magcal_core
   PRIVATE ${VTK_LIBRARIES})
 if(TARGET magcal_device)
   target_link_libraries(magcal_ui PUBLIC magcal_device)
@@ -24,6 +28,7 @@ set_source_files_properties(${MAGCAL_TS_FILES} PROPERTIES
 qt5_add_translation(MAGCAL_QM_FILES ${MAGCAL_TS_FILES})
 add_custom_target(magcal_translations ALL DEPENDS ${MAGCAL_QM_FILES})
 add_dependencies(magcal_ui magcal_translations)
+add_dependencies(magcal_report magcal_translations)
 # `cmake --build <dir> --target magcal_lupdate` refreshes the .ts files from the sources (never in a
 # normal build: it edits the source tree). -I lets lupdate read the headers the .cpp files include,
 # without which it cannot resolve `magcal::ui::Class::` and files tr() under a wrong context.

@@ -9,6 +9,7 @@
 #include "core/calibration/calibration.h"
 #include "core/common/sample.h"
 #include "ui/device_panel.h"
+#include "ui/expected_field.h"
 #include "ui/heading_pairing.h"
 #include "ui/live_statistics.h"
 
@@ -24,12 +25,6 @@ namespace magcal::ui {
 class DeviceSession;
 class PointCloudView;
 class TimeChart;
-
-struct ExpectedField {
-  double totalUt = 50.0;      ///< |B| from WMM at the site
-  double dipDeg = 60.0;       ///< inclination
-  double declinationDeg = 0;  ///< added to magnetic heading to compare with a true-north reference
-};
 
 class LiveDashboard : public QWidget {
   Q_OBJECT

@@ -1,11 +1,11 @@
 #pragma once
-// The calibration report: device identity, operator, date, location and expected field, the fit
-// (model, parameters, uncertainty, verdict), the held-out heading comparison in Table 1 layout,
-// the write-back steps and pass/fail, with the plots. HTML and PDF come from the same HTML text
-// (PDF through QTextDocument and QPrinter); JSON carries the same facts for machines.
+// The wizard's calibration report: the wizard's state as a report model (ui/report/), printed by
+// the same renderer as `magcal report` (PDF and HTML), plus the JSON with the same facts for
+// machines.
 #include <QString>
 #include <nlohmann/json.hpp>
 
+#include "ui/report/report_model.h"
 #include "ui/wizard/wizard_state.h"
 
 namespace magcal::ui {
@@ -16,9 +16,9 @@ struct ReportMeta {
   QString dateUtc;  ///< ISO 8601
 };
 
-/// imageSource(name) gives the <img src> of "cloud", "loss" or "error" (data URI or resource).
-QString reportHtml(const WizardState& state, const ReportMeta& meta,
-                   const std::function<QString(const QString&)>& imageSource);
+/// Everything the wizard knows, as the report states it (station: this computer's host name).
+[[nodiscard]] report::ReportModel reportModelFromWizard(const WizardState& state,
+                                                        const ReportMeta& meta);
 nlohmann::json reportJson(const WizardState& state, const ReportMeta& meta);
 /// Each writes to a temporary file and renames; throws std::runtime_error naming the path.
 void writeReportHtml(const QString& path, const WizardState& state, const ReportMeta& meta);

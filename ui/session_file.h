@@ -12,7 +12,7 @@
 
 #include "core/evaluation/heading_data.h"
 #include "core/io/calibration_file.h"
-#include "ui/live_dashboard.h"
+#include "ui/expected_field.h"
 
 namespace magcal::ui {
 
@@ -54,6 +54,8 @@ void writeSessionFile(const std::string& path, const SessionFile& session);
 /// Reads and validates; JSON syntax errors name the line.
 [[nodiscard]] SessionFile readSessionFile(const std::string& path);
 
+/// The two below live in ui/wizard/session_wizard.cpp (they need the widgets); the rest is
+/// Qt-free and part of the report library.
 /// What the wizard has produced so far, as a session (the calibration only once fitted).
 [[nodiscard]] SessionFile sessionFromWizard(const WizardState& state);
 /// Puts a session's samples, recording, fit and decisions back into a wizard's state.

@@ -9,3 +9,9 @@ endif()
 target_compile_definitions(magcal PRIVATE
   MAGCAL_VERSION="${PROJECT_VERSION}"
   MAGCAL_RESOURCES_DIR="${MAGCAL_RESOURCES_DIR}")
+# `magcal report` renders PDF/HTML with the Qt-only report library when the GUI is built; without
+# it the command says so (the rest of the CLI needs no Qt).
+if(TARGET magcal_report)
+  target_link_libraries(magcal PRIVATE magcal_report)
+  target_compile_definitions(magcal PRIVATE MAGCAL_HAVE_REPORT=1)
+endif()

@@ -15,3 +15,5 @@ foreach(source ${ui_tests})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS gui RUN_SERIAL TRUE
     ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
 endforeach()
+# The report test runs `magcal report` (and simulate, fit) and renders its PDFs with pdftoppm.
+add_dependencies(ui_report_pdf_test magcal)

@@ -1252,4 +1252,507 @@
         <translation type="unfinished"></translation>
     </message>
 </context>
+<context>
+    <name>magcal::report::ReportText</name>
+    <message>
+        <source>not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none (calibrated magnetometer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deviation table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fourier series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>neural network</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer calibration certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated with</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Input file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report made by</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Input SHA-256</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calibration wizard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Overall: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No calibration was fitted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residual RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt; %1 % of R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sphere coverage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>≥ %1 % of 100 regions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coverage gaps (MotionCal)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt; %1 % (warning)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>WARNING</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hard-iron 1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>≤ %1 % of R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicted heading error (1σ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>≤ %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|B| against the WMM</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within %1 % of %2 µT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit verdict</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all of the above</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (overridden by the operator)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heading validation (held-out blocks)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS ≤ %1°, max ≤ %2°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write-back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>read back equal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reason: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before and after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A calibration file does not store the samples it was fitted on, so no before/after charts are drawn. Make the report from the session file (or the wizard) to see them; the input is identified by its SHA-256 above.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This input stores no accepted samples, so no before/after charts are drawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>raw</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calibrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|B| of the %1 accepted samples, as deviation from its median: raw (input unit %2) and calibrated (%3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deviation of |B| from its median (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1%2 projection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dashed circle: the fitted field strength R = %1 %2. Raw samples lie on an offset, tilted ellipsoid; calibrated samples should lie on the circle in every projection.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heading against the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No heading comparison: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no reference was used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reference heading (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>heading error (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean heading error of the held-out 1 s blocks in 30° bins of reference heading, per correction (%1 samples).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Blocks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max |error| (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>95 % (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table 1: corrected heading (°) at each reference heading (held-out blocks within ±15°).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters (1σ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correction: calibrated = W · (raw − b); raw in %1, calibrated in %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hard iron b (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Soft iron W, row %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Field strength R (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residual RMS (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>std |B| before (%1) / after (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coverage (MotionCal gaps / variance / wobble / fit error)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Solver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 iterations, %2; %3 samples down-weighted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Physical parameters (error model)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensor error model G' = C_a C_d C_k C_b G0 + O + B_H: the ellipsoid gives the instrument's scale factors C_k and non-orthogonality C_d (from the upper-triangular correction U = Q W), and the total offset O' = O + B_H (zero bias and hard iron cannot be told apart without a second field).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value ± 1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale factors kx, ky, kz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Non-orthogonality α, β, γ (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Total offset O' = O + B_H (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Misalignment to the accelerometer (rotation vector, °)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Misalignment C_a</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not observable from the ellipsoid alone (needs the accelerometer's dip fit or a reference); rotation between U and W: %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method choice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (robust M-estimator)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer model: %1%2, as requested.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetometer model: %1%2, chosen by 5-fold cross-validation of the held-out residual.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Held-out RMS (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Chosen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heading correction: %1, chosen on the validation blocks.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write-back to the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This input does not record a write-back (see the device's own log or the calibration history).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing was written to the device.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Written and verified by reading back.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write-back failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What was done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous calibration saved to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MagCal calibration certificate · %1 · %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the session file stores the heading recording but not the held-out comparison the wizard computed; the wizard's own report shows it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no reference IMU was connected, so no heading comparison was made</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a calibration file holds the magnetometer fit only; heading is compared on a session with a reference IMU (wizard) or by magcal evaluate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no reference heading was recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
 </TS>

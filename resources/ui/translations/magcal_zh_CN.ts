@@ -1262,4 +1262,507 @@
         <translation>用户界面语言。</translation>
     </message>
 </context>
+<context>
+    <name>magcal::report::ReportText</name>
+    <message>
+        <source>not recorded</source>
+        <translation>未记录</translation>
+    </message>
+    <message>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>none (calibrated magnetometer)</source>
+        <translation>无（仅磁力计校准）</translation>
+    </message>
+    <message>
+        <source>deviation table</source>
+        <translation>偏差表</translation>
+    </message>
+    <message>
+        <source>Fourier series</source>
+        <translation>傅里叶级数</translation>
+    </message>
+    <message>
+        <source>neural network</source>
+        <translation>神经网络</translation>
+    </message>
+    <message>
+        <source>Magnetometer calibration certificate</source>
+        <translation>磁力计校准证书</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>校准</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>工作站</translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>固件</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>地点</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>协议</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>日期（UTC）</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <source>Calibrated with</source>
+        <translation>校准软件</translation>
+    </message>
+    <message>
+        <source>Input file</source>
+        <translation>输入文件</translation>
+    </message>
+    <message>
+        <source>Report made by</source>
+        <translation>报告生成</translation>
+    </message>
+    <message>
+        <source>Input SHA-256</source>
+        <translation>输入 SHA-256</translation>
+    </message>
+    <message>
+        <source>Report source</source>
+        <translation>报告来源</translation>
+    </message>
+    <message>
+        <source>calibration wizard</source>
+        <translation>校准向导</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>结论</translation>
+    </message>
+    <message>
+        <source>Overall: %1</source>
+        <translation>总体结论：%1</translation>
+    </message>
+    <message>
+        <source>No calibration was fitted.</source>
+        <translation>未拟合任何校准。</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>检查项</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Residual RMS</source>
+        <translation>残差均方根</translation>
+    </message>
+    <message>
+        <source>&lt; %1 % of R</source>
+        <translation>&lt; R 的 %1 %</translation>
+    </message>
+    <message>
+        <source>Sphere coverage</source>
+        <translation>球面覆盖率</translation>
+    </message>
+    <message>
+        <source>≥ %1 % of 100 regions</source>
+        <translation>≥ 100 个区域的 %1 %</translation>
+    </message>
+    <message>
+        <source>Coverage gaps (MotionCal)</source>
+        <translation>覆盖空缺（MotionCal）</translation>
+    </message>
+    <message>
+        <source>&lt; %1 % (warning)</source>
+        <translation>&lt; %1 %（警告）</translation>
+    </message>
+    <message>
+        <source>WARNING</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>Hard-iron 1σ</source>
+        <translation>硬铁 1σ</translation>
+    </message>
+    <message>
+        <source>≤ %1 % of R</source>
+        <translation>≤ R 的 %1 %</translation>
+    </message>
+    <message>
+        <source>Predicted heading error (1σ)</source>
+        <translation>预测航向误差（1σ）</translation>
+    </message>
+    <message>
+        <source>≤ %1°</source>
+        <translation>≤ %1°</translation>
+    </message>
+    <message>
+        <source>|B| against the WMM</source>
+        <translation>|B| 与 WMM 比较</translation>
+    </message>
+    <message>
+        <source>within %1 % of %2 µT</source>
+        <translation>在 %2 µT 的 %1 % 以内</translation>
+    </message>
+    <message>
+        <source>Fit verdict</source>
+        <translation>拟合结论</translation>
+    </message>
+    <message>
+        <source>all of the above</source>
+        <translation>以上全部</translation>
+    </message>
+    <message>
+        <source> (overridden by the operator)</source>
+        <translation>（操作员已强制通过）</translation>
+    </message>
+    <message>
+        <source>Heading validation (held-out blocks)</source>
+        <translation>航向验证（留出数据块）</translation>
+    </message>
+    <message>
+        <source>RMS ≤ %1°, max ≤ %2°</source>
+        <translation>均方根 ≤ %1°，最大值 ≤ %2°</translation>
+    </message>
+    <message>
+        <source>Write-back</source>
+        <translation>写回</translation>
+    </message>
+    <message>
+        <source>read back equal</source>
+        <translation>回读一致</translation>
+    </message>
+    <message>
+        <source>Reason: %1</source>
+        <translation>原因：%1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>Before and after</source>
+        <translation>校准前后对比</translation>
+    </message>
+    <message>
+        <source>A calibration file does not store the samples it was fitted on, so no before/after charts are drawn. Make the report from the session file (or the wizard) to see them; the input is identified by its SHA-256 above.</source>
+        <translation>校准文件不保存拟合所用的样本，因此不绘制校准前后对比图。请用会话文件（或校准向导）生成报告以查看这些图；输入数据由上方的 SHA-256 标识。</translation>
+    </message>
+    <message>
+        <source>This input stores no accepted samples, so no before/after charts are drawn.</source>
+        <translation>此输入未保存已接受的样本，因此不绘制校准前后对比图。</translation>
+    </message>
+    <message>
+        <source>raw</source>
+        <translation>原始</translation>
+    </message>
+    <message>
+        <source>calibrated</source>
+        <translation>校准后</translation>
+    </message>
+    <message>
+        <source>|B| of the %1 accepted samples, as deviation from its median: raw (input unit %2) and calibrated (%3).</source>
+        <translation>%1 个已接受样本的 |B| 相对其中位数的偏差：原始（输入单位 %2）与校准后（%3）。</translation>
+    </message>
+    <message>
+        <source>deviation of |B| from its median (%)</source>
+        <translation>|B| 相对中位数的偏差（%）</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <source>%1%2 projection</source>
+        <translation>%1%2 投影</translation>
+    </message>
+    <message>
+        <source>Dashed circle: the fitted field strength R = %1 %2. Raw samples lie on an offset, tilted ellipsoid; calibrated samples should lie on the circle in every projection.</source>
+        <translation>虚线圆：拟合的磁场强度 R = %1 %2。原始样本位于偏移且倾斜的椭球上；校准后的样本在每个投影中都应落在圆上。</translation>
+    </message>
+    <message>
+        <source>Heading against the reference</source>
+        <translation>航向与参考对比</translation>
+    </message>
+    <message>
+        <source>No heading comparison: %1.</source>
+        <translation>无航向对比：%1。</translation>
+    </message>
+    <message>
+        <source>no reference was used</source>
+        <translation>未使用参考设备</translation>
+    </message>
+    <message>
+        <source>reference heading (°)</source>
+        <translation>参考航向（°）</translation>
+    </message>
+    <message>
+        <source>heading error (°)</source>
+        <translation>航向误差（°）</translation>
+    </message>
+    <message>
+        <source>Mean heading error of the held-out 1 s blocks in 30° bins of reference heading, per correction (%1 samples).</source>
+        <translation>按参考航向 30° 分区的留出 1 s 数据块平均航向误差，按校正方法分列（%1 个样本）。</translation>
+    </message>
+    <message>
+        <source>Correction</source>
+        <translation>校正方法</translation>
+    </message>
+    <message>
+        <source>Blocks</source>
+        <translation>数据块</translation>
+    </message>
+    <message>
+        <source>RMS (°)</source>
+        <translation>均方根（°）</translation>
+    </message>
+    <message>
+        <source>Max |error| (°)</source>
+        <translation>最大 |误差|（°）</translation>
+    </message>
+    <message>
+        <source>95 % (°)</source>
+        <translation>95 %（°）</translation>
+    </message>
+    <message>
+        <source>Mean (°)</source>
+        <translation>平均值（°）</translation>
+    </message>
+    <message>
+        <source>Reference (°)</source>
+        <translation>参考（°）</translation>
+    </message>
+    <message>
+        <source>no data</source>
+        <translation>无数据</translation>
+    </message>
+    <message>
+        <source>Table 1: corrected heading (°) at each reference heading (held-out blocks within ±15°).</source>
+        <translation>表 1：各参考航向下的校正后航向（°）（±15° 以内的留出数据块）。</translation>
+    </message>
+    <message>
+        <source>Parameters (1σ)</source>
+        <translation>参数（1σ）</translation>
+    </message>
+    <message>
+        <source>Correction: calibrated = W · (raw − b); raw in %1, calibrated in %2.</source>
+        <translation>校正公式：校准值 = W · (原始值 − b)；原始值单位 %1，校准值单位 %2。</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Hard iron b (%1)</source>
+        <translation>硬铁 b（%1）</translation>
+    </message>
+    <message>
+        <source>Soft iron W, row %1</source>
+        <translation>软铁 W，第 %1 行</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <source>Field strength R (%1)</source>
+        <translation>磁场强度 R（%1）</translation>
+    </message>
+    <message>
+        <source>Residual RMS (%1)</source>
+        <translation>残差均方根（%1）</translation>
+    </message>
+    <message>
+        <source>std |B| before (%1) / after (%2)</source>
+        <translation>|B| 标准差 校准前（%1）/ 校准后（%2）</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <source>Coverage (MotionCal gaps / variance / wobble / fit error)</source>
+        <translation>覆盖（MotionCal 空缺 / 方差 / 摆动 / 拟合误差）</translation>
+    </message>
+    <message>
+        <source>Solver</source>
+        <translation>求解器</translation>
+    </message>
+    <message>
+        <source>%1 iterations, %2; %3 samples down-weighted</source>
+        <translation>%1 次迭代，%2；%3 个样本被降权</translation>
+    </message>
+    <message>
+        <source>Physical parameters (error model)</source>
+        <translation>物理参数（误差模型）</translation>
+    </message>
+    <message>
+        <source>The sensor error model G' = C_a C_d C_k C_b G0 + O + B_H: the ellipsoid gives the instrument's scale factors C_k and non-orthogonality C_d (from the upper-triangular correction U = Q W), and the total offset O' = O + B_H (zero bias and hard iron cannot be told apart without a second field).</source>
+        <translation>传感器误差模型 G' = C_a C_d C_k C_b G0 + O + B_H：椭球给出仪器的比例因子 C_k 和非正交性 C_d（来自上三角校正 U = Q W），以及总偏移 O' = O + B_H（没有第二个磁场时，零偏与硬铁无法区分）。</translation>
+    </message>
+    <message>
+        <source>Value ± 1σ</source>
+        <translation>数值 ± 1σ</translation>
+    </message>
+    <message>
+        <source>Scale factors kx, ky, kz</source>
+        <translation>比例因子 kx, ky, kz</translation>
+    </message>
+    <message>
+        <source>Non-orthogonality α, β, γ (°)</source>
+        <translation>非正交角 α, β, γ（°）</translation>
+    </message>
+    <message>
+        <source>Total offset O' = O + B_H (%1)</source>
+        <translation>总偏移 O' = O + B_H（%1）</translation>
+    </message>
+    <message>
+        <source>Misalignment to the accelerometer (rotation vector, °)</source>
+        <translation>相对加速度计的安装偏差（旋转向量，°）</translation>
+    </message>
+    <message>
+        <source>Misalignment C_a</source>
+        <translation>安装偏差 C_a</translation>
+    </message>
+    <message>
+        <source>not observable from the ellipsoid alone (needs the accelerometer's dip fit or a reference); rotation between U and W: %1°</source>
+        <translation>仅凭椭球无法观测（需要加速度计倾角拟合或参考设备）；U 与 W 之间的旋转：%1°</translation>
+    </message>
+    <message>
+        <source>Method choice</source>
+        <translation>方法选择</translation>
+    </message>
+    <message>
+        <source> (robust M-estimator)</source>
+        <translation>（稳健 M 估计）</translation>
+    </message>
+    <message>
+        <source>Magnetometer model: %1%2, as requested.</source>
+        <translation>磁力计模型：%1%2（按指定）。</translation>
+    </message>
+    <message>
+        <source>Magnetometer model: %1%2, chosen by 5-fold cross-validation of the held-out residual.</source>
+        <translation>磁力计模型：%1%2，由留出残差的 5 折交叉验证选定。</translation>
+    </message>
+    <message>
+        <source>Held-out RMS (%1)</source>
+        <translation>留出均方根（%1）</translation>
+    </message>
+    <message>
+        <source>Training RMS</source>
+        <translation>训练均方根</translation>
+    </message>
+    <message>
+        <source>Chosen</source>
+        <translation>选定</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>Heading correction: %1, chosen on the validation blocks.</source>
+        <translation>航向校正：%1，在验证数据块上选定。</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>未通过：%1</translation>
+    </message>
+    <message>
+        <source>Write-back to the device</source>
+        <translation>写回设备</translation>
+    </message>
+    <message>
+        <source>This input does not record a write-back (see the device's own log or the calibration history).</source>
+        <translation>此输入未记录写回（请查看设备日志或校准历史）。</translation>
+    </message>
+    <message>
+        <source>Nothing was written to the device.</source>
+        <translation>未向设备写入任何内容。</translation>
+    </message>
+    <message>
+        <source>Written and verified by reading back.</source>
+        <translation>已写入并经回读验证。</translation>
+    </message>
+    <message>
+        <source>Write-back failed: %1</source>
+        <translation>写回失败：%1</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>What was done</source>
+        <translation>执行内容</translation>
+    </message>
+    <message>
+        <source>Previous calibration saved to %1.</source>
+        <translation>先前的校准已保存到 %1。</translation>
+    </message>
+    <message>
+        <source>MagCal calibration certificate · %1 · %2</source>
+        <translation>MagCal 磁力计校准证书 · %1 · %2</translation>
+    </message>
+    <message>
+        <source>the session file stores the heading recording but not the held-out comparison the wizard computed; the wizard's own report shows it</source>
+        <translation>会话文件保存了航向记录，但未保存向导计算的留出对比；向导生成的报告中有此内容</translation>
+    </message>
+    <message>
+        <source>no reference IMU was connected, so no heading comparison was made</source>
+        <translation>未连接参考 IMU，因此未进行航向对比</translation>
+    </message>
+    <message>
+        <source>a calibration file holds the magnetometer fit only; heading is compared on a session with a reference IMU (wizard) or by magcal evaluate</source>
+        <translation>校准文件只包含磁力计拟合；航向对比需在连接参考 IMU 的会话（向导）中或用 magcal evaluate 进行</translation>
+    </message>
+    <message>
+        <source>no reference heading was recorded</source>
+        <translation>未记录参考航向</translation>
+    </message>
+</context>
 </TS>
