@@ -66,9 +66,13 @@ class Frame {
     double labelW = 0;
     for (double v = y.lo; v <= y.hi + yStep_ * 1e-6; v += yStep_)
       labelW = std::max(labelW, fm.horizontalAdvance(tickText(v, yStep_)));
+    const double halfLastX = 0.5 * fm.horizontalAdvance(tickText(x.hi, xStep_));
     const double line = fm.height();
-    plot_ = area.adjusted(line + labelW + 1.5 * mm_, 0.5 * line,
-                          -0.5 * fm.horizontalAdvance('0') - mm_, -(2 * line + 1.5 * mm_));
+    // Left: the rotated y label, then the tick labels; top: the legend row; right: half of the
+    // last x tick label (it is centred on the frame's edge); bottom: tick labels and x label.
+    yLabelCentreX_ = area.left() + 0.5 * line;
+    plot_ = area.adjusted(line + labelW + 1.5 * mm_, line + 1.5 * mm_, -(halfLastX + 0.5 * mm_),
+                          -(2 * line + 1.5 * mm_));
     if (equalScale) {
       // Same units per mm on both axes: widen the narrower range about its centre.
       const double sx = (x.hi - x.lo) / plot_.width(), sy = (y.hi - y.lo) / plot_.height();
@@ -92,23 +96,21 @@ class Frame {
   const QRectF& plot() const { return plot_; }
   double mm() const { return mm_; }
 
+  // One row above the plot, right-aligned, so it never hides data.
   void legend(const std::vector<std::pair<QString, QColor>>& entries) {
     const QFontMetricsF fm(font_, p_.device());
-    double w = 0;
-    for (const auto& e : entries) w = std::max(w, fm.horizontalAdvance(e.first));
-    const double line = fm.height(), box = 2.5 * mm_;
-    const QRectF r(plot_.right() - w - box - 3 * mm_, plot_.top() + mm_, w + box + 2.5 * mm_,
-                   entries.size() * line + mm_);
-    p_.setPen(QPen(QColor(180, 180, 180), 0.2 * mm_));
-    p_.setBrush(QColor(255, 255, 255, 230));
-    p_.drawRect(r);
+    const double line = fm.height(), box = 2.2 * mm_, gap = 3 * mm_;
+    double x = plot_.right();
     p_.setFont(font_);
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const double y = r.top() + 0.5 * mm_ + i * line;
-      p_.fillRect(QRectF(r.left() + mm_, y + 0.5 * (line - box), box, box), entries[i].second);
+    for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+      const double w = fm.horizontalAdvance(it->first);
+      x -= w;
       p_.setPen(Qt::black);
-      p_.drawText(QRectF(r.left() + 1.5 * mm_ + box, y, w + mm_, line),
-                  Qt::AlignLeft | Qt::AlignVCenter, entries[i].first);
+      p_.drawText(QRectF(x, plot_.top() - line - mm_, w + 1, line),
+                  Qt::AlignLeft | Qt::AlignVCenter, it->first);
+      x -= box + 1 * mm_;
+      p_.fillRect(QRectF(x, plot_.top() - mm_ - 0.5 * (line + box), box, box), it->second);
+      x -= gap;
     }
   }
 
@@ -118,8 +120,9 @@ class Frame {
     const double line = fm.height();
     const QPen grid(QColor(225, 225, 225), 0.15 * mm_);
     const QPen axis(QColor(80, 80, 80), 0.25 * mm_);
-    for (double v = x_.lo; v <= x_.hi + xStep_ * 1e-6; v += xStep_) {
-      if (v < x_.lo - 1e-9) continue;
+    // Ticks on multiples of the step (the equal-scale widening moves the range ends off them).
+    for (double v = std::ceil(x_.lo / xStep_ - 1e-9) * xStep_; v <= x_.hi + xStep_ * 1e-6;
+         v += xStep_) {
       const QPointF a = map(v, y_.lo);
       p_.setPen(grid);
       p_.drawLine(a, QPointF(a.x(), plot_.top()));
@@ -127,7 +130,8 @@ class Frame {
       p_.drawText(QRectF(a.x() - 10 * mm_, plot_.bottom() + 0.5 * mm_, 20 * mm_, line),
                   Qt::AlignHCenter | Qt::AlignTop, tickText(v, xStep_));
     }
-    for (double v = std::ceil(y_.lo / yStep_) * yStep_; v <= y_.hi + yStep_ * 1e-6; v += yStep_) {
+    for (double v = std::ceil(y_.lo / yStep_ - 1e-9) * yStep_; v <= y_.hi + yStep_ * 1e-6;
+         v += yStep_) {
       const QPointF a = map(x_.lo, v);
       p_.setPen(grid);
       p_.drawLine(a, QPointF(plot_.right(), a.y()));
@@ -142,11 +146,10 @@ class Frame {
     p_.drawText(QRectF(plot_.left(), plot_.bottom() + line + mm_, plot_.width(), line),
                 Qt::AlignHCenter | Qt::AlignTop, xLabel);
     p_.save();
-    p_.translate(plot_.left() - fm.horizontalAdvance(QStringLiteral("-0000")) - 2.5 * mm_,
-                 plot_.center().y());
+    p_.translate(yLabelCentreX_, plot_.center().y());
     p_.rotate(-90);
-    p_.drawText(QRectF(-plot_.height() / 2, -line, plot_.height(), line),
-                Qt::AlignHCenter | Qt::AlignBottom, yLabel);
+    p_.drawText(QRectF(-plot_.height() / 2, -0.5 * line, plot_.height(), line),
+                Qt::AlignHCenter | Qt::AlignVCenter, yLabel);
     p_.restore();
   }
 
@@ -156,6 +159,7 @@ class Frame {
   QRectF plot_;
   Range x_, y_;
   double xStep_ = 1, yStep_ = 1;
+  double yLabelCentreX_ = 0;
 };
 
 std::vector<int> binCounts(const std::vector<double>& v, double lo, double width) {
@@ -270,8 +274,11 @@ Chart plotChart(const QString& caption, const Axes& axes, std::vector<Series2D> 
         for (const auto& pt : s.points)
           if (std::isfinite(pt[1])) p.drawEllipse(f.map(pt[0], pt[1]), 0.6 * mm, 0.6 * mm);
       } else {
+        // Translucent dots: where raw and calibrated overlap, both stay visible.
+        QColor dot = s.color;
+        dot.setAlpha(170);
         p.setPen(Qt::NoPen);
-        p.setBrush(s.color);
+        p.setBrush(dot);
         for (const auto& pt : s.points)
           if (std::isfinite(pt[0]) && std::isfinite(pt[1]))
             p.drawEllipse(f.map(pt[0], pt[1]), 0.35 * mm, 0.35 * mm);
