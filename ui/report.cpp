@@ -31,6 +31,23 @@ report::HeadingSection headingSection(const evaluation::HeadingComparison& c) {
   return h;
 }
 
+// The mahrs write-back asks the device who it is and records the answer as its first step
+// ("device MODEL serial S firmware F, protocol P", device/writeback/calibration_writer.cpp):
+// the only place the wizard learns model, serial and firmware.
+void identityFromWriteSteps(const std::vector<std::string>& steps, report::ReportIdentity& id) {
+  if (steps.empty() || steps.front().rfind("device ", 0) != 0) return;
+  const std::string& t = steps.front();
+  const auto serial = t.find(" serial "), firmware = t.find(" firmware "),
+             protocol = t.rfind(", protocol ");
+  if (serial == std::string::npos || firmware == std::string::npos ||
+      protocol == std::string::npos || !(serial < firmware && firmware < protocol))
+    return;
+  id.deviceModel = t.substr(7, serial - 7);
+  id.serial = t.substr(serial + 8, firmware - serial - 8);
+  id.firmware = t.substr(firmware + 10, protocol - firmware - 10);
+  id.protocol += " (protocol version " + t.substr(protocol + 11) + ")";
+}
+
 }  // namespace
 
 report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta& meta) {
@@ -64,6 +81,7 @@ report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta
     m.writeBack.ok = s.writeResult->ok();
     m.writeBack.reason = s.writeResult->reason;
     m.writeBack.steps = s.writeResult->steps;
+    identityFromWriteSteps(m.writeBack.steps, m.identity);
   }
   m.writeBack.previousCalibrationFile = s.previousCalibrationFile.toStdString();
   report::applyMeta(m, {meta.operatorName.toStdString(), std::string(), meta.location.toStdString(),

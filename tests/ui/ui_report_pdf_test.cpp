@@ -226,6 +226,21 @@ class ReportPdfTest : public QObject {
     QCOMPARE(html.readAll().count("<svg"), 4);
   }
 
+  // Bad input: exit 2 naming the file and the key, nothing written.
+  void damagedSessionIsRefused() {
+    const QString d = dir_.path();
+    QFile bad(d + "/bad-session.json");
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write(R"({"format": "magcal-session", "version": 1, "created_utc": 5})");
+    bad.close();
+    QString err;
+    QCOMPARE(runMagcal({"report", bad.fileName(), "-o", d + "/bad.pdf"}, &err), 2);
+    QVERIFY2(err.contains(QStringLiteral("bad-session.json")) &&
+                 err.contains(QStringLiteral("created_utc")),
+             qPrintable(err));
+    QVERIFY(!QFile::exists(d + "/bad.pdf"));
+  }
+
   // In process with a heading comparison: every chart placed holds its series colour.
   void everyChartHasItsSeries() {
     for (const QString& lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
