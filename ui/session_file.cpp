@@ -9,7 +9,6 @@
 #include "core/evaluation/heading_comparison.h"
 #include "core/io/atomic_write.h"
 #include "core/io/json_text.h"
-#include "core/io/sha256.h"
 
 namespace magcal::ui {
 
