@@ -1,39 +1,51 @@
 #include "ui/report.h"
 
-#include <QBuffer>
-#include <QFile>
-#include <QPrinter>
-#include <QTextDocument>
-#include <QUrl>
+#include <QSysInfo>
 
 #include "core/io/atomic_write.h"
 #include "device/writeback/write_result.h"
+#include "ui/report/report_render.h"
+#include "ui/session_file.h"
 
 namespace magcal::ui {
 
 namespace {
 
-QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
-
-QString passFail(bool pass) {
-  return pass ? QStringLiteral("<b style='color:#2ca02c'>PASS</b>")
-              : QStringLiteral("<b style='color:#d62728'>FAIL</b>");
+report::HeadingSection headingSection(const evaluation::HeadingComparison& c) {
+  report::HeadingSection h;
+  h.samples = c.samples;
+  h.timeOffsetS = c.timeOffsetS;
+  for (const auto& m : c.methods) {
+    report::HeadingMethodFigures f;
+    f.name = m.name;
+    f.rmsDeg = m.metrics.blocks.rmsDeg;
+    f.maxAbsDeg = m.metrics.blocks.maxAbsDeg;
+    f.p95Deg = m.metrics.blocks.p95Deg;
+    f.meanDeg = m.metrics.blocks.meanDeg;
+    f.blocks = m.metrics.blocks.count;
+    f.table = m.metrics.table;
+    for (const auto& b : m.metrics.bins)
+      if (b.count > 0) f.errorByHeading.push_back({b.centerDeg, b.meanDeg});
+    h.methods.push_back(std::move(f));
+  }
+  return h;
 }
 
-const QImage& imageOf(const WizardState& s, const QString& name) {
-  if (name == QLatin1String("cloud")) return s.cloudImage;
-  if (name == QLatin1String("loss")) return s.lossImage;
-  return s.errorImage;
-}
-
-QString matrixRows(const Eigen::Matrix3d& m) {
-  QString out;
-  for (int r = 0; r < 3; ++r)
-    out += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td></tr>")
-               .arg(m(r, 0), 0, 'f', 5)
-               .arg(m(r, 1), 0, 'f', 5)
-               .arg(m(r, 2), 0, 'f', 5);
-  return out;
+// The mahrs write-back asks the device who it is and records the answer as its first step
+// ("device MODEL serial S firmware F, protocol P", device/writeback/calibration_writer.cpp):
+// the only place the wizard learns model, serial and firmware.
+void identityFromWriteSteps(const std::vector<std::string>& steps, report::ReportIdentity& id) {
+  if (steps.empty() || steps.front().rfind("device ", 0) != 0) return;
+  const std::string& t = steps.front();
+  const auto serial = t.find(" serial "), firmware = t.find(" firmware "),
+             protocol = t.rfind(", protocol ");
+  if (serial == std::string::npos || firmware == std::string::npos ||
+      protocol == std::string::npos || !(serial < firmware && firmware < protocol))
+    return;
+  id.deviceModel = t.substr(7, serial - 7);
+  id.serial = t.substr(serial + 8, firmware - serial - 8);
+  id.firmware = t.substr(firmware + 10, protocol - firmware - 10);
+  id.protocol += " (protocol version " + t.substr(protocol + 11) + ")";
 }
 
 const char* pathName(WizardPath path) {
@@ -64,187 +76,116 @@ QString pathDescription(WizardPath path) {
   return {};
 }
 
-QString magValidationHtml(const MagnetometerValidation& v) {
-  QString h = QStringLiteral(
-                  "<h2>Validation on held-out samples</h2><p>%1: the fit repeated on "
-                  "%2 samples, judged on %3 it never saw.</p>")
-                  .arg(passFail(v.pass))
-                  .arg(v.trainCount)
-                  .arg(v.heldOutCount);
-  h += QStringLiteral("<table><tr><th></th><th>before (raw)</th><th>after</th></tr>");
-  auto row = [&](const QString& k, const QString& a, const QString& b) {
-    h += QStringLiteral("<tr><th align=left>%1</th><td>%2</td><td>%3</td></tr>").arg(k, a, b);
-  };
-  row(QStringLiteral("|B| spread, held-out (std / mean)"),
-      QStringLiteral("%1 %").arg(v.spreadBeforePercent, 0, 'f', 2),
-      QStringLiteral("%1 %").arg(v.spreadAfterPercent, 0, 'f', 2));
-  row(QStringLiteral("residual about the sphere, held-out RMS"), QStringLiteral("-"),
-      QStringLiteral("%1 uT (%2 %; training %3 uT)")
-          .arg(v.heldOutResidualRms, 0, 'f', 3)
-          .arg(v.heldOutResidualPercent, 0, 'f', 2)
-          .arg(v.trainResidualRms, 0, 'f', 3));
-  row(QStringLiteral("heading error, level, RMS (predicted)"),
-      QStringLiteral("%1 deg").arg(v.headingBeforeDeg, 0, 'f', 2),
-      QStringLiteral("%1 deg (1 sigma, fit covariance) &plusmn; %2 deg (training vs all-samples "
-                     "fit)")
-          .arg(v.headingAfterDeg, 0, 'f', 2)
-          .arg(v.headingAfterUncertaintyDeg, 0, 'f', 2));
-  row(QStringLiteral("heading noise of one reading"), QStringLiteral("-"),
-      QStringLiteral("%1 &plusmn; %2 deg")
-          .arg(v.readingHeadingDeg, 0, 'f', 2)
-          .arg(v.readingHeadingSigmaDeg, 0, 'f', 2));
-  row(QStringLiteral("coverage (all samples)"), QStringLiteral("-"),
-      QStringLiteral("%1 % of regions, gaps %2 %")
-          .arg(v.coverage.fraction * 100, 0, 'f', 0)
-          .arg(v.coverage.gapsPercent, 0, 'f', 1));
-  h += QStringLiteral("</table>");
-  for (const auto& f : v.failures) h += QStringLiteral("<p>fail: %1</p>").arg(esc(f));
-  return h;
+std::string fixed(double v, int decimals) {
+  return QString::number(v, 'f', decimals).toStdString();
 }
 
-QString verificationHtml(const StoredCalibrationCheck& c) {
-  QString h = QStringLiteral(
-                  "<h2>Verification of the stored calibration</h2><p>Verdict: <b>%1</b>"
-                  ". Nothing was written to the device.</p><ul>")
-                  .arg(QString::fromLatin1(verdictName(c.verdict)).toUpper());
-  for (const auto& r : c.reasons) h += QStringLiteral("<li>%1</li>").arg(esc(r));
-  h += QStringLiteral(
-      "</ul><table><tr><th></th><th>stored on the device</th><th>fresh fit</th></tr>");
+report::PathSection magValidationSection(const MagnetometerValidation& v) {
+  report::PathSection sec;
+  sec.title = "Validation on held-out samples";
+  sec.paragraphs.push_back(std::string(v.pass ? "PASS" : "FAIL") + ": the fit repeated on " +
+                           std::to_string(v.trainCount) + " samples, judged on " +
+                           std::to_string(v.heldOutCount) + " it never saw.");
+  sec.table = {
+      {"", "before (raw)", "after"},
+      {"|B| spread, held-out (std / mean)", fixed(v.spreadBeforePercent, 2) + " %",
+       fixed(v.spreadAfterPercent, 2) + " %"},
+      {"residual about the sphere, held-out RMS", "-",
+       fixed(v.heldOutResidualRms, 3) + " uT (" + fixed(v.heldOutResidualPercent, 2) +
+           " %; training " + fixed(v.trainResidualRms, 3) + " uT)"},
+      {"heading error, level, RMS (predicted)", fixed(v.headingBeforeDeg, 2) + " deg",
+       fixed(v.headingAfterDeg, 2) + " deg (1 sigma, fit covariance) +- " +
+           fixed(v.headingAfterUncertaintyDeg, 2) + " deg (training vs all-samples fit)"},
+      {"heading noise of one reading", "-",
+       fixed(v.readingHeadingDeg, 2) + " +- " + fixed(v.readingHeadingSigmaDeg, 2) + " deg"},
+      {"coverage (all samples)", "-",
+       fixed(v.coverage.fraction * 100, 0) + " % of regions, gaps " +
+           fixed(v.coverage.gapsPercent, 1) + " %"}};
+  for (const auto& f : v.failures) sec.paragraphs.push_back("fail: " + f);
+  return sec;
+}
+
+report::PathSection verificationSection(const StoredCalibrationCheck& c) {
+  report::PathSection sec;
+  sec.title = "Verification of the stored calibration";
+  sec.paragraphs.push_back(
+      "Verdict: " + QString::fromLatin1(verdictName(c.verdict)).toUpper().toStdString() +
+      ". Nothing was written to the device.");
+  for (const auto& r : c.reasons) sec.paragraphs.push_back(r);
   auto vec = [](const Eigen::Vector3d& v) {
-    return QStringLiteral("(%1, %2, %3)")
-        .arg(v.x(), 0, 'f', 3)
-        .arg(v.y(), 0, 'f', 3)
-        .arg(v.z(), 0, 'f', 3);
-  };
-  auto row = [&](const QString& k, const QString& a, const QString& b) {
-    h += QStringLiteral("<tr><th align=left>%1</th><td>%2</td><td>%3</td></tr>").arg(k, a, b);
+    return "(" + fixed(v.x(), 3) + ", " + fixed(v.y(), 3) + ", " + fixed(v.z(), 3) + ")";
   };
   const Calibration& f = c.fresh.calibration;
-  row(QStringLiteral("hard iron b (uT)"),
-      c.stored ? vec(c.stored->hardIron) : QStringLiteral("none (factory state)"), vec(f.hardIron));
-  row(QStringLiteral("|B| R (uT)"),
-      c.stored ? QString::number(c.stored->fieldStrength, 'f', 3) : QString(),
-      QString::number(f.fieldStrength, 'f', 3));
-  row(QStringLiteral("residual on the new samples, RMS"),
-      c.stored ? QStringLiteral("%1 uT (%2 %)")
-                     .arg(c.storedResidualRms, 0, 'f', 3)
-                     .arg(c.storedResidualPercent, 0, 'f', 2)
-               : QString(),
-      QStringLiteral("%1 uT (%2 %)")
-          .arg(c.fresh.residualRms, 0, 'f', 3)
-          .arg(c.fresh.residualRmsPercent, 0, 'f', 2));
-  row(QStringLiteral("heading difference stored vs fresh, level RMS"),
-      c.stored ? QStringLiteral("%1 deg").arg(c.headingDifferenceDeg, 0, 'f', 2) : QString(),
-      QStringLiteral("predicted error %1 deg (1 sigma)")
-          .arg(c.fresh.predictedHeadingErrorDeg, 0, 'f', 2));
-  h += QStringLiteral("</table>");
-  return h;
+  sec.table = {
+      {"", "stored on the device", "fresh fit"},
+      {"hard iron b (uT)", c.stored ? vec(c.stored->hardIron) : "none (factory state)",
+       vec(f.hardIron)},
+      {"|B| R (uT)", c.stored ? fixed(c.stored->fieldStrength, 3) : "", fixed(f.fieldStrength, 3)},
+      {"residual on the new samples, RMS",
+       c.stored
+           ? fixed(c.storedResidualRms, 3) + " uT (" + fixed(c.storedResidualPercent, 2) + " %)"
+           : "",
+       fixed(c.fresh.residualRms, 3) + " uT (" + fixed(c.fresh.residualRmsPercent, 2) + " %)"},
+      {"heading difference stored vs fresh, level RMS",
+       c.stored ? fixed(c.headingDifferenceDeg, 2) + " deg" : "",
+       "predicted error " + fixed(c.fresh.predictedHeadingErrorDeg, 2) + " deg (1 sigma)"}};
+  return sec;
 }
 
 }  // namespace
 
-QString reportHtml(const WizardState& s, const ReportMeta& meta,
-                   const std::function<QString(const QString&)>& imageSource) {
-  QString h;
-  h += QStringLiteral(
-      "<html><head><meta charset='utf-8'><title>MagCal calibration report</title>"
-      "<style>body{font-family:sans-serif} td,th{border:1px solid #999;padding:2px 6px} "
-      "table{border-collapse:collapse} pre{font-size:9pt}</style></head><body>");
-  h += QStringLiteral("<h1>Magnetometer calibration report</h1>");
-  const bool overall = s.fit && (s.fit->verdict.pass || s.fitVerdictOverridden) &&
-                       (s.validationPassed || s.validationOverridden) && s.writeResult &&
-                       s.writeResult->ok();
-  h += QStringLiteral("<table>");
-  auto row = [&](const QString& k, const QString& v) {
-    h += QStringLiteral("<tr><th align=left>%1</th><td>%2</td></tr>").arg(k, v);
-  };
-  row(QStringLiteral("Device"), s.deviceIdentity.toHtmlEscaped());
-  row(QStringLiteral("Operator"), meta.operatorName.toHtmlEscaped());
-  row(QStringLiteral("Date (UTC)"), meta.dateUtc.toHtmlEscaped());
-  row(QStringLiteral("Location"), meta.location.toHtmlEscaped());
-  row(QStringLiteral("Expected field (WMM)"),
-      QStringLiteral("|B| %1 uT, dip %2 deg, declination %3 deg")
-          .arg(s.expected.totalUt, 0, 'f', 2)
-          .arg(s.expected.dipDeg, 0, 'f', 2)
-          .arg(s.expected.declinationDeg, 0, 'f', 2));
-  row(QStringLiteral("Path"), pathDescription(s.path).toHtmlEscaped());
+report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta& meta) {
+  const SessionFile session = sessionFromWizard(s);
+  report::ReportModel m;
+  if (session.calibration)
+    m = report::reportModelFromCalibration(*session.calibration, std::string());
+  m.kind = "wizard";
+  m.identity.protocol = session.ahrs.protocol;
+  m.identity.port = session.ahrs.port;
+  m.identity.station = QSysInfo::machineHostName().toStdString();
+  m.identity.software = session.software;
+  m.raw = s.raw;
+  m.collectionForced = s.collectionForced;
+  m.fitVerdictOverridden = s.fitVerdictOverridden;
+  if (s.comparison) m.heading = headingSection(*s.comparison);
+  m.headingSkippedReason = s.comparison ? std::string() : "no reference heading was recorded";
+  m.pathDescription = pathDescription(s.path).toStdString();
+  if (s.path == WizardPath::MagnetometerOnly) {
+    m.headingSkippedReason =
+        "the heading pages were skipped because no reference IMU was connected";
+    if (s.magValidation) m.pathSections.push_back(magValidationSection(*s.magValidation));
+  }
   if (s.path == WizardPath::VerifyOnly) {
-    row(QStringLiteral("Verdict"),
-        s.verification
-            ? QStringLiteral("<b>%1</b>")
-                  .arg(QString::fromLatin1(verdictName(s.verification->verdict)).toUpper())
-            : QStringLiteral("none: ") + s.verificationError.toHtmlEscaped());
-    h += QStringLiteral("</table>");
-    if (s.verification) h += verificationHtml(*s.verification);
-    h += QStringLiteral("</body></html>");
-    return h;
+    m.headingSkippedReason = "verify only: the stored calibration was checked, no heading recorded";
+    if (s.verification)
+      m.pathSections.push_back(verificationSection(*s.verification));
+    else
+      m.pathSections.push_back({"Verification of the stored calibration",
+                                {"Verdict: NONE: " + s.verificationError.toStdString()},
+                                {}});
   }
-  row(QStringLiteral("Fit verdict"),
-      s.fit ? passFail(s.fit->verdict.pass) + (s.fitVerdictOverridden
-                                                   ? QStringLiteral(" (overridden by the operator)")
-                                                   : QString())
-            : QStringLiteral("no fit"));
-  row(s.path == WizardPath::MagnetometerOnly ? QStringLiteral("Held-out validation")
-                                             : QStringLiteral("Heading validation"),
-      passFail(s.validationPassed) +
-          (s.validationOverridden
-               ? QStringLiteral(" <b>(OVERRIDDEN by the operator: written despite failing)</b>")
-               : QString()));
-  row(QStringLiteral("Write-back"),
-      s.writeResult ? (s.writeResult->ok()
-                           ? passFail(true)
-                           : passFail(false) + QStringLiteral(" ") + esc(s.writeResult->reason))
-                    : QStringLiteral("not written"));
-  row(QStringLiteral("Overall"), passFail(overall));
-  h += QStringLiteral("</table>");
-  if (s.fit) {
-    const auto& f = *s.fit;
-    h += QStringLiteral(
-             "<h2>Fit</h2><p>Model %1, %2 samples%3, residual RMS %4 uT (%5 %), |B| = %6 uT.</p>")
-             .arg(esc(toString(f.model)))
-             .arg(f.sampleCount)
-             .arg(s.collectionForced
-                      ? QStringLiteral(" (collection finished before the coverage target)")
-                      : QString())
-             .arg(f.residualRms, 0, 'f', 3)
-             .arg(f.residualRmsPercent, 0, 'f', 2)
-             .arg(f.calibration.fieldStrength, 0, 'f', 3);
-    h += QStringLiteral("<p>Hard iron b = (%1, %2, %3) uT; soft iron W:</p><table>%4</table>")
-             .arg(f.calibration.hardIron.x(), 0, 'f', 3)
-             .arg(f.calibration.hardIron.y(), 0, 'f', 3)
-             .arg(f.calibration.hardIron.z(), 0, 'f', 3)
-             .arg(matrixRows(f.calibration.softIron));
-    for (const auto& r : f.verdict.reasons) h += QStringLiteral("<p>reason: %1</p>").arg(esc(r));
-    h += QStringLiteral("<img src='%1' width='520'>").arg(imageSource(QStringLiteral("cloud")));
-    h += QStringLiteral("<pre>%1</pre>").arg(esc(f.report()));
+  m.chosenMethod = s.chosenMethod.toStdString();
+  if (s.choice) {
+    m.choiceWhy = s.choice->why;
+    m.choiceFailures = s.choice->failures;
   }
-  if (s.path == WizardPath::MagnetometerOnly && s.magValidation)
-    h += magValidationHtml(*s.magValidation);
-  if (s.comparison && s.path == WizardPath::WithReference) {
-    h += QStringLiteral("<h2>Heading on held-out data</h2><p>Chosen correction: <b>%1</b>.</p>")
-             .arg(s.chosenMethod.toHtmlEscaped());
-    h += QStringLiteral("<pre>%1</pre>").arg(esc(evaluation::formatComparison(*s.comparison)));
-    if (s.choice) {
-      h += QStringLiteral("<p>%1.</p>").arg(esc(s.choice->why));
-      for (const auto& f : s.choice->failures) h += QStringLiteral("<p>fail: %1</p>").arg(esc(f));
-    }
-    h += QStringLiteral("<p>Held-out test blocks by heading bin (1 s block means, deg):</p>");
-    h += QStringLiteral("<pre>%1</pre>")
-             .arg(esc(evaluation::formatBinTable(*s.comparison,
-                                                 {"network", "deviation_table", "none"})));
-    h += QStringLiteral("<img src='%1' width='520'><br><img src='%2' width='520'>")
-             .arg(imageSource(QStringLiteral("error")), imageSource(QStringLiteral("loss")));
-  }
+  m.validationKnown = true;
+  m.validationPassed = s.validationPassed;
+  m.validationOverridden = s.validationOverridden;
+  m.validateRmsLimitDeg = s.settings.validateRmsLimitDeg;
+  m.validateMaxLimitDeg = s.settings.validateMaxLimitDeg;
+  m.writeBackKnown = true;
   if (s.writeResult) {
-    h += QStringLiteral("<h2>Write-back</h2><ol>");
-    for (const auto& step : s.writeResult->steps) h += QStringLiteral("<li>%1</li>").arg(esc(step));
-    h += QStringLiteral("</ol>");
-    if (!s.previousCalibrationFile.isEmpty())
-      h += QStringLiteral("<p>Previous calibration saved to %1.</p>")
-               .arg(s.previousCalibrationFile.toHtmlEscaped());
+    m.writeBack.attempted = true;
+    m.writeBack.ok = s.writeResult->ok();
+    m.writeBack.reason = s.writeResult->reason;
+    m.writeBack.steps = s.writeResult->steps;
+    identityFromWriteSteps(m.writeBack.steps, m.identity);
   }
-  h += QStringLiteral("</body></html>");
-  return h;
+  m.writeBack.previousCalibrationFile = s.previousCalibrationFile.toStdString();
+  report::applyMeta(m, {meta.operatorName.toStdString(), std::string(), meta.location.toStdString(),
+                        meta.dateUtc.toStdString()});
+  return m;
 }
 
 nlohmann::json reportJson(const WizardState& s, const ReportMeta& meta) {
@@ -332,36 +273,11 @@ nlohmann::json reportJson(const WizardState& s, const ReportMeta& meta) {
 }
 
 void writeReportHtml(const QString& path, const WizardState& s, const ReportMeta& meta) {
-  const QString html = reportHtml(s, meta, [&s](const QString& name) {
-    QByteArray png;
-    QBuffer buffer(&png);
-    buffer.open(QIODevice::WriteOnly);
-    imageOf(s, name).save(&buffer, "PNG");
-    return QStringLiteral("data:image/png;base64,") + QString::fromLatin1(png.toBase64());
-  });
-  io::writeFileAtomically(path.toStdString(), html.toStdString());
+  report::writeReportHtml(reportModelFromWizard(s, meta), path);
 }
 
 void writeReportPdf(const QString& path, const WizardState& s, const ReportMeta& meta) {
-  QTextDocument doc;
-  for (const QString name :
-       {QStringLiteral("cloud"), QStringLiteral("loss"), QStringLiteral("error")})
-    doc.addResource(QTextDocument::ImageResource, QUrl(name + QStringLiteral(".png")),
-                    imageOf(s, name));
-  doc.setHtml(
-      reportHtml(s, meta, [](const QString& name) { return name + QStringLiteral(".png"); }));
-  // QPrinter cannot write to a stream: print to a temporary name in the same folder, then rename.
-  const QString temp = path + QStringLiteral(".part");
-  QPrinter printer(QPrinter::HighResolution);
-  printer.setOutputFormat(QPrinter::PdfFormat);
-  printer.setOutputFileName(temp);
-  printer.setPageSize(QPageSize(QPageSize::A4));
-  doc.print(&printer);
-  QFile::remove(path);
-  if (!QFile::rename(temp, path)) {
-    QFile::remove(temp);
-    throw std::runtime_error(path.toStdString() + ": cannot write the PDF report");
-  }
+  report::writeReportPdf(reportModelFromWizard(s, meta), path);
 }
 
 void writeReportJson(const QString& path, const WizardState& s, const ReportMeta& meta) {

@@ -266,7 +266,7 @@ class WizardPathsTest : public QObject {
     const QStringList files = finish->saveAll(magcal::test::outputDir());
     QCOMPARE(files.size(), 4);  // session and report: no calibration file
     const QString html = readText(files[1]);
-    QVERIFY(html.contains(QStringLiteral("Verdict: <b>KEEP</b>")));
+    QVERIFY(html.contains(QStringLiteral("Verdict: KEEP")));
     const auto json = nlohmann::json::parse(readText(files[3]).toStdString());
     QCOMPARE(QString::fromStdString(json.at("verification").at("verdict").get<std::string>()),
              QStringLiteral("keep"));
