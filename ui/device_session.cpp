@@ -47,6 +47,7 @@ std::shared_ptr<SimulatedRig> DeviceSession::rigFor(DeviceRole role, const Devic
     else if (rig_)
       c.ahrsProtocol = rig_->config().ahrsProtocol;
     c.scenario = scenario_;
+    c.referenceRateHz = referenceRateHz_;
     c.flashPath = flashPath_.toStdString();
     const DeviceRole other = role == DeviceRole::Ahrs ? DeviceRole::Reference : DeviceRole::Ahrs;
     const bool reopenOther = links_[index(other)] && links_[index(other)]->simulated();

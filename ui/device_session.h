@@ -62,6 +62,9 @@ class DeviceSession : public QObject {
   void setSimulatedScenario(sim::Scenario scenario);
   [[nodiscard]] sim::Scenario simulatedScenario() const { return scenario_; }
   void setSimulatorFlashPath(const QString& path) { flashPath_ = path; }
+  /// Output rate of the simulated reference IMU for rigs opened from now on (0: the AHRS's rate,
+  /// 100 Hz); an MTi streams up to 1 kHz, which the live soak test uses.
+  void setSimulatedReferenceRate(double hz) { referenceRateHz_ = hz; }
   [[nodiscard]] QString simulatorFlashPath() const { return flashPath_; }
 
  signals:
@@ -78,6 +81,7 @@ class DeviceSession : public QObject {
   std::shared_ptr<device::Recorder> recorder_;
   QString recordingPath_, replayPath_;
   std::shared_ptr<SimulatedRig> rig_;
+  double referenceRateHz_ = 0.0;
   std::array<bool, 2> rigEndTaken_{false, false};
   sim::Scenario scenario_ = sim::Scenario::Tumble;
   QString flashPath_;

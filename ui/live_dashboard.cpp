@@ -31,6 +31,16 @@ namespace magcal::ui {
 namespace {
 constexpr double kChartWindow = 60.0;   // s of history in the time charts
 constexpr double kPairTolerance = 0.1;  // s: reference samples further apart are not interpolated
+// The time charts draw at most one point per kChartSpacing per series: a 60 s window is then
+// 1200 points, two per pixel of a 600 px wide chart. Qt Charts recomputes every point of a
+// series (and a stroked outline of a line) at each 20 Hz update; at the 50 points/s per series
+// of the AHRS's every 2nd sample this alone kept the GUI thread ~35 % busy (perf, soak test).
+constexpr double kChartSpacing = 1.0 / 20.0;  // s
+// "Error against heading" has heading, not time, on x: the newest kErrorScatterPoints pairs stay
+// and older ones are dropped. 5000 pairs are 100 s at the 50 Hz the pairing produces: more than
+// one full turntable sweep (12 steps of 5 s). Qt Charts draws each scatter point as its own
+// graphics item, so the bound is also what that tab costs to redraw.
+constexpr int kErrorScatterPoints = 5000;
 }  // namespace
 
 LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairTolerance) {
@@ -50,9 +60,13 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
   headRef_ = heading_->addSeries(tr("reference"));
   errSeries_ = error_->addSeries(tr("error"));
   errVsHead_ = errorVsHeading_->addSeries(tr("error"), true);
-  for (auto* c : {field_, dip_, heading_, error_}) c->setWindow(kChartWindow);
+  for (auto* c : {field_, dip_, heading_, error_}) {
+    c->setWindow(kChartWindow);
+    c->setMinSpacing(kChartSpacing);
+  }
   heading_->setFixedY(0, 360);
   errorVsHeading_->setFixedX(0, 360);
+  errorVsHeading_->setMaxPoints(kErrorScatterPoints);
 
   tabs_ = new QTabWidget(this);
   for (auto* c : {field_, dip_, heading_, error_}) c->setMinimumHeight(200);

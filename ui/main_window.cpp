@@ -18,6 +18,8 @@
 #include "core/io/calibration_file.h"
 #include "ui/application_setup.h"
 #include "ui/device_session.h"
+#include "ui/history_recording.h"
+#include "ui/history_view.h"
 #include "ui/live_dashboard.h"
 #include "ui/point_cloud_view.h"
 #include "ui/preferences_dialog.h"
@@ -70,6 +72,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   restoreSettings();
   demo_ = options.demo;
   updateExpectedField();
+  session_->setSimulatedReferenceRate(options.simulatedReferenceRateHz);
   if (options.demo) {
     DeviceChoice ahrs{QStringLiteral("mahrs"), QStringLiteral("simulated"), 115200};
     DeviceChoice reference{QStringLiteral("xsens"), QStringLiteral("simulated"), 115200};
@@ -86,6 +89,19 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 CalibrationWizard* MainWindow::wizard() const { return wizard_.data(); }
+
+HistoryView* MainWindow::historyView() const { return history_.data(); }
+
+void MainWindow::showHistory() {
+  if (!history_) {
+    history_ = new HistoryView(historyDatabase(), session_, this);
+    history_->setAttribute(Qt::WA_DeleteOnClose);
+  } else {
+    history_->reload();
+  }
+  history_->show();
+  history_->raise();
+}
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -117,6 +133,8 @@ void MainWindow::buildMenus() {
   QAction* wizard =
       tools->addAction(QIcon(QStringLiteral(":/icons/wizard.svg")), tr("Calibration &wizard..."),
                        this, &MainWindow::openWizard, QKeySequence(Qt::Key_W | Qt::CTRL));
+  tools->addAction(tr("&History..."), this, &MainWindow::showHistory,
+                   QKeySequence(Qt::Key_H | Qt::CTRL));
   tools->addAction(tr("&Preferences..."), this, &MainWindow::showPreferences,
                    QKeySequence::Preferences);
   QMenu* help = menuBar()->addMenu(tr("&Help"));

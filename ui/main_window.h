@@ -14,10 +14,12 @@ namespace magcal::ui {
 
 class CalibrationWizard;
 class DeviceSession;
+class HistoryView;
 class LiveDashboard;
 
 struct MainWindowOptions {
   bool demo = false;  ///< connect both panels to the simulated devices at start-up
+  double simulatedReferenceRateHz = 0.0;  ///< the simulated reference's rate (0: 100 Hz)
 };
 
 class MainWindow : public QMainWindow {
@@ -33,6 +35,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] DeviceSession* session() const { return session_; }
   /// The wizard window while it is open (nullptr otherwise).
   [[nodiscard]] CalibrationWizard* wizard() const;
+  /// The history window while it is open (nullptr otherwise).
+  [[nodiscard]] HistoryView* historyView() const;
   /// The session loaded or last saved (what a new wizard starts from).
   [[nodiscard]] const std::optional<SessionFile>& currentSession() const { return current_; }
 
@@ -49,6 +53,7 @@ class MainWindow : public QMainWindow {
   void openCalibrationFile();
   void saveCalibrationFile();
   void showPreferences();
+  void showHistory();  ///< Tools > History...: the calibration history of each device
   void showAbout();
 
  protected:
@@ -63,6 +68,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] SessionFile collectSession() const;
   LiveDashboard* dashboard_;
   QPointer<CalibrationWizard> wizard_;
+  QPointer<HistoryView> history_;
   std::optional<SessionFile> current_;
   DevicePanel* ahrsPanel_;
   DevicePanel* referencePanel_;

@@ -135,7 +135,13 @@ struct PointCloudScene::Internals {
   vtkNew<vtkCubeAxesActor> axes;
   vtkNew<vtkTextActor>
       unitNote;  // the cube axes' 3-D titles get lost in small views; this does not
-  std::vector<Eigen::Vector3d> rawValues;  // kept to recompute the calibrated cloud
+  // Kept to recompute the calibrated cloud when the calibration changes. Bounded for long live
+  // sessions (an hour at 100 Hz is 360 000 samples): past kMaxRawValues every second value is
+  // dropped, so the kept ones still span the whole session at half the density. The calibrated
+  // cloud draws at most a few thousand of them anyway (Cloud::kBudget and its voxels).
+  static constexpr std::size_t kMaxRawValues = 200000;  // 4.6 MiB of Eigen::Vector3d
+  std::vector<Eigen::Vector3d> rawValues;
+  std::size_t appended = 0;  // every sample appended since clear(), kept or dropped
   std::optional<Calibration> calibration;
   bool cameraPlaced = false;
   bool showCalibrated = false;  // raw cloud + ellipsoid, or calibrated cloud on its sphere
@@ -223,14 +229,24 @@ vtkRenderer* PointCloudScene::renderer() const { return d_->renderer; }
 
 void PointCloudScene::appendRaw(const Eigen::Vector3d* raw, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) {
+    if (d_->rawValues.size() >= Internals::kMaxRawValues) halveRawValues();
     d_->rawValues.push_back(raw[i]);
+    ++d_->appended;
     d_->raw.add(raw[i]);
     if (d_->calibration) d_->calibrated.add(d_->calibration->apply(raw[i]));
   }
 }
 
+void PointCloudScene::halveRawValues() {
+  auto& v = d_->rawValues;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < v.size(); i += 2) v[kept++] = v[i];
+  v.resize(kept);
+}
+
 void PointCloudScene::clear() {
   d_->rawValues.clear();
+  d_->appended = 0;
   d_->raw.reset();
   d_->calibrated.reset();
   d_->cameraPlaced = false;
@@ -315,7 +331,7 @@ void PointCloudScene::setShowCalibrated(bool show) {
 
 void PointCloudScene::resetCamera() { d_->cameraPlaced = false; }
 
-std::size_t PointCloudScene::pointCount() const { return d_->rawValues.size(); }
+std::size_t PointCloudScene::pointCount() const { return d_->appended; }
 
 std::size_t PointCloudScene::drawnPointCount() const {
   const Cloud& shown = d_->showCalibrated && d_->calibration ? d_->calibrated : d_->raw;

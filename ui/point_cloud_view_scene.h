@@ -43,11 +43,13 @@ class PointCloudScene {
   /// Uploads what changed since the last frame, fits axes (and the camera while the cloud still
   /// grows); call right before Render().
   void prepareFrame();
+  /// Samples appended since clear() (the scene keeps a bounded, thinned copy of them).
   [[nodiscard]] std::size_t pointCount() const;
   /// Points of the shown cloud actually drawn: all up to a budget, then one per occupied voxel.
   [[nodiscard]] std::size_t drawnPointCount() const;
 
  private:
+  void halveRawValues();
   struct Internals;
   std::unique_ptr<Internals> d_;
 };

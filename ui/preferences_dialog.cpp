@@ -4,7 +4,10 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QLineEdit>
 #include <QSettings>
+
+#include "ui/history_recording.h"
 
 namespace magcal::ui {
 
@@ -22,7 +25,9 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
       lat_(new QDoubleSpinBox(this)),
       lon_(new QDoubleSpinBox(this)),
       alt_(new QDoubleSpinBox(this)),
-      language_(new QComboBox(this)) {
+      language_(new QComboBox(this)),
+      historyDb_(new QLineEdit(this)),
+      station_(new QLineEdit(this)) {
   setWindowTitle(tr("Preferences"));
   const Site site = loadSite();
   lat_->setRange(-90, 90);
@@ -41,6 +46,18 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
   language_->setCurrentIndex(std::max(
       0,
       language_->findData(QSettings().value(QStringLiteral("ui/language"), QStringLiteral("en")))));
+  // Empty fields mean the defaults, shown as placeholders.
+  historyDb_->setObjectName(QStringLiteral("historyDatabase"));
+  historyDb_->setText(QSettings().value(QStringLiteral("history/database")).toString());
+  const QString defaultDb = defaultHistoryDatabase();
+  historyDb_->setPlaceholderText(defaultDb);
+  historyDb_->setToolTip(
+      tr("A SQLite file, or a PostgreSQL connection string (postgresql://user@host/db or "
+         "host=... dbname=...) for a history several stations share. Empty: %1")
+          .arg(defaultDb));
+  historyDb_->setMinimumWidth(360);
+  station_->setText(QSettings().value(QStringLiteral("history/station")).toString());
+  station_->setPlaceholderText(historyStation());
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &PreferencesDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -49,6 +66,8 @@ PreferencesDialog::PreferencesDialog(QWidget* parent)
   form->addRow(tr("Site longitude"), lon_);
   form->addRow(tr("Site altitude"), alt_);
   form->addRow(tr("Language"), language_);
+  form->addRow(tr("History database"), historyDb_);
+  form->addRow(tr("Station name"), station_);
   form->addRow(buttons);
 }
 
@@ -58,6 +77,8 @@ void PreferencesDialog::accept() {
   s.setValue(QStringLiteral("site/lon"), lon_->value());
   s.setValue(QStringLiteral("site/alt"), alt_->value());
   s.setValue(QStringLiteral("ui/language"), language_->currentData());
+  setHistoryDatabase(historyDb_->text());
+  s.setValue(QStringLiteral("history/station"), station_->text().trimmed());
   QDialog::accept();
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 // Preferences that persist in QSettings: the site (for the world magnetic model's expected
-// field, dip and declination) and the user interface language.
+// field, dip and declination), the user interface language, and the calibration history's
+// database and station name.
 #include <QDialog>
 
 class QDoubleSpinBox;
 class QComboBox;
+class QLineEdit;
 
 namespace magcal::ui {
 
@@ -26,6 +28,8 @@ class PreferencesDialog : public QDialog {
   QDoubleSpinBox* lon_;
   QDoubleSpinBox* alt_;
   QComboBox* language_;
+  QLineEdit* historyDb_;
+  QLineEdit* station_;
 };
 
 }  // namespace magcal::ui

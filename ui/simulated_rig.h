@@ -18,6 +18,7 @@ struct SimulatedRigConfig {
   std::string ahrsProtocol = "mahrs";  ///< "mahrs" or "motioncal"
   sim::Scenario scenario = sim::Scenario::Tumble;
   double rateHz = 100.0;
+  double referenceRateHz = 0.0;  ///< the reference IMU's output rate; 0: the same as rateHz
   unsigned seed = 1;
   std::string flashPath;  ///< the AHRS's non-volatile memory (empty: in memory only)
 };

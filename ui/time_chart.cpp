@@ -48,7 +48,13 @@ TimeChart::TimeChart(const QString& title, const QString& xTitle, const QString&
   setTitles(title, xTitle, yTitle);
   setMinimumSize(260, 180);
   timer_->setInterval(50);
-  connect(timer_, &QTimer::timeout, this, &TimeChart::flush);
+  // Only a chart on screen is handed its points: Qt Charts recomputes the geometry of every
+  // point of a replaced series (and a stroked hit-test shape for lines) even when hidden, which
+  // for the dashboard's five charts took ~40 % of a core at 100 Hz + 1 kHz (perf, soak test).
+  // A hidden chart catches up when it is shown.
+  connect(timer_, &QTimer::timeout, this, [this] {
+    if (isVisible()) flush();
+  });
   timer_->start();
 }
 
@@ -79,6 +85,10 @@ int TimeChart::addSeries(const QString& name, bool scatter) {
 
 void TimeChart::append(int series, double x, double y) {
   auto& s = series_[series];
+  if (minSpacing_ > 0 && !s.points.isEmpty()) {
+    const double last = s.points.last().x();
+    if (x >= last && x - last < minSpacing_) return;  // x going back (a restart) is kept
+  }
   s.points.push_back(QPointF(x, y));
   if (window_ > 0.0) {
     // Drop what left the window, in chunks so the vector is not shifted per sample.
@@ -89,6 +99,9 @@ void TimeChart::append(int series, double x, double y) {
       s.points.erase(s.points.begin(), first);
     }
   }
+  // The same in chunks of a quarter: the oldest points go once the series is 25 % over.
+  if (maxPoints_ > 0 && s.points.size() > maxPoints_ + maxPoints_ / 4)
+    s.points.erase(s.points.begin(), s.points.end() - maxPoints_);
   s.dirty = true;
 }
 
@@ -114,6 +127,11 @@ void TimeChart::setFixedX(double minimum, double maximum) {
 void TimeChart::setFixedY(double minimum, double maximum) {
   fixedY_ = true;
   axisY_->setRange(minimum, maximum);
+}
+
+void TimeChart::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  flush();
 }
 
 int TimeChart::pointCount(int series) const { return series_[series].points.size(); }

@@ -30,11 +30,20 @@ class TimeChart : public QWidget {
   void clearAll();
   /// Rolling window on x (seconds); 0 shows everything.
   void setWindow(double width) { window_ = width; }
+  /// Keeps at most about `count` points per series (the newest; 0: no limit), for charts whose x
+  /// is not time, which a rolling window cannot bound.
+  void setMaxPoints(int count) { maxPoints_ = count; }
+  /// Drops a point closer than `dx` in x to the one before it (0: keeps all), so a fast stream
+  /// is drawn at what the chart's pixels can show.
+  void setMinSpacing(double dx) { minSpacing_ = dx; }
   void setFixedX(double minimum, double maximum);
   void setFixedY(double minimum, double maximum);
   void setTitles(const QString& title, const QString& xTitle, const QString& yTitle);
   [[nodiscard]] int pointCount(int series) const;
   [[nodiscard]] QtCharts::QChart* chart() const { return chart_; }
+
+ protected:
+  void showEvent(QShowEvent* event) override;
 
  private:
   void flush();
@@ -50,6 +59,8 @@ class TimeChart : public QWidget {
   QVector<Series> series_;
   QTimer* timer_;
   double window_ = 0.0;
+  int maxPoints_ = 0;
+  double minSpacing_ = 0.0;
   bool fixedX_ = false, fixedY_ = false;
 };
 

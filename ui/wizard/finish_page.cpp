@@ -9,6 +9,7 @@
 #include <QSettings>
 #include <QVBoxLayout>
 #include "core/io/calibration_file.h"
+#include "ui/history_recording.h"
 #include "ui/report.h"
 #include "ui/session_file.h"
 #include "ui/wizard/pages.h"
@@ -95,6 +96,8 @@ QStringList FinishPage::saveAll(const QString& folder) {
   written << base + QStringLiteral("-report.html") << base + QStringLiteral("-report.pdf")
           << base + QStringLiteral("-report.json");
   saved_->setText(tr("Saved:\n%1").arg(written.join(QLatin1Char('\n'))));
+  saved_->setText(saved_->text() + QLatin1Char('\n') +
+                  recordWizardRun(s_, session, base + QStringLiteral("-report.pdf")));
   return written;
 }
 

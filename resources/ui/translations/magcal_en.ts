@@ -491,6 +491,188 @@
     </message>
 </context>
 <context>
+    <name>magcal::ui::History</name>
+    <message>
+        <source>Recorded in the calibration history as record %1 (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not recorded in the calibration history: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::HistoryView</name>
+    <message>
+        <source>recorded (UTC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hard iron and field strength</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hard iron (uT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heading error figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>heading error (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Roll back to the selected calibration...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration history</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|B|</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hard iron (x, y, z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write-back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|B| (uT)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hard iron x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hard iron y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hard iron z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicted error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS against reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max against reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device (serial)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No calibrations recorded yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 record(s) in the history.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No history to show: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(no serial)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select the record whose calibration to restore.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This calibration did not pass validation: it is never written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect the AHRS first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Roll back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the calibration of record %1 (%2) to %3? The device&apos;s present calibration is replaced once the written one reads back correctly.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing record %1 to the device...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recorded as record %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not recorded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;Rolled back to record %1: written and verified&lt;/b&gt;; %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;Rollback failed (%1):&lt;/b&gt; %2. The device keeps its previous calibration; %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>magcal::ui::LiveDashboard</name>
     <message>
         <source>Field magnitude |B|</source>
@@ -893,6 +1075,10 @@
         <source>World magnetic model unavailable: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;History...</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::PreferencesDialog</name>
@@ -922,6 +1108,18 @@
     </message>
     <message>
         <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A SQLite file, or a PostgreSQL connection string (postgresql://user@host/db or host=... dbname=...) for a history several stations share. Empty: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>History database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Station name</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

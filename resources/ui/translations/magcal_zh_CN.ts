@@ -492,6 +492,188 @@
     </message>
 </context>
 <context>
+    <name>magcal::ui::History</name>
+    <message>
+        <source>Recorded in the calibration history as record %1 (%2).</source>
+        <translation>已记入校准历史，记录号 %1（%2）。</translation>
+    </message>
+    <message>
+        <source>Not recorded in the calibration history: %1</source>
+        <translation>未记入校准历史：%1</translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::HistoryView</name>
+    <message>
+        <source>recorded (UTC)</source>
+        <translation>记录时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Hard iron and field strength</source>
+        <translation>硬铁与磁场强度</translation>
+    </message>
+    <message>
+        <source>hard iron (uT)</source>
+        <translation>硬铁 (uT)</translation>
+    </message>
+    <message>
+        <source>Heading error figures</source>
+        <translation>航向误差指标</translation>
+    </message>
+    <message>
+        <source>heading error (deg)</source>
+        <translation>航向误差（度）</translation>
+    </message>
+    <message>
+        <source>Roll back to the selected calibration...</source>
+        <translation>回滚到所选校准...</translation>
+    </message>
+    <message>
+        <source>Calibration history</source>
+        <translation>校准历史</translation>
+    </message>
+    <message>
+        <source>Database: %1</source>
+        <translation>数据库：%1</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>日期 (UTC)</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>工位</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>结论</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <source>|B|</source>
+        <translation>|B|</translation>
+    </message>
+    <message>
+        <source>Hard iron (x, y, z)</source>
+        <translation>硬铁 (x, y, z)</translation>
+    </message>
+    <message>
+        <source>Write-back</source>
+        <translation>写回</translation>
+    </message>
+    <message>
+        <source>|B| (uT)</source>
+        <translation>|B| (uT)</translation>
+    </message>
+    <message>
+        <source>hard iron x</source>
+        <translation>硬铁 x</translation>
+    </message>
+    <message>
+        <source>hard iron y</source>
+        <translation>硬铁 y</translation>
+    </message>
+    <message>
+        <source>hard iron z</source>
+        <translation>硬铁 z</translation>
+    </message>
+    <message>
+        <source>predicted error</source>
+        <translation>预测误差</translation>
+    </message>
+    <message>
+        <source>RMS against reference</source>
+        <translation>相对参考的 RMS</translation>
+    </message>
+    <message>
+        <source>max against reference</source>
+        <translation>相对参考的最大值</translation>
+    </message>
+    <message>
+        <source>Device (serial)</source>
+        <translation>设备（序列号）</translation>
+    </message>
+    <message>
+        <source>No calibrations recorded yet.</source>
+        <translation>尚无校准记录。</translation>
+    </message>
+    <message>
+        <source>%1 record(s) in the history.</source>
+        <translation>历史中共有 %1 条记录。</translation>
+    </message>
+    <message>
+        <source>No history to show: %1</source>
+        <translation>没有可显示的历史：%1</translation>
+    </message>
+    <message>
+        <source>(no serial)</source>
+        <translation>（无序列号）</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>未通过</translation>
+    </message>
+    <message>
+        <source>Select the record whose calibration to restore.</source>
+        <translation>请选择要恢复其校准的记录。</translation>
+    </message>
+    <message>
+        <source>This calibration did not pass validation: it is never written.</source>
+        <translation>此校准未通过验证，不会被写入设备。</translation>
+    </message>
+    <message>
+        <source>Connect the AHRS first.</source>
+        <translation>请先连接 AHRS。</translation>
+    </message>
+    <message>
+        <source>Roll back</source>
+        <translation>回滚</translation>
+    </message>
+    <message>
+        <source>Write the calibration of record %1 (%2) to %3? The device&apos;s present calibration is replaced once the written one reads back correctly.</source>
+        <translation>将记录 %1（%2）的校准写入 %3？只有写入的校准回读正确后，才会替换设备当前的校准。</translation>
+    </message>
+    <message>
+        <source>Writing record %1 to the device...</source>
+        <translation>正在将记录 %1 写入设备...</translation>
+    </message>
+    <message>
+        <source>recorded as record %1</source>
+        <translation>已记录为记录 %1</translation>
+    </message>
+    <message>
+        <source>not recorded: %1</source>
+        <translation>未记录：%1</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#2ca02c&apos;&gt;Rolled back to record %1: written and verified&lt;/b&gt;; %2.</source>
+        <translation>&lt;b style=&apos;color:#2ca02c&apos;&gt;已回滚到记录 %1：已写入并验证&lt;/b&gt;；%2。</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#d62728&apos;&gt;Rollback failed (%1):&lt;/b&gt; %2. The device keeps its previous calibration; %3.</source>
+        <translation>&lt;b style=&apos;color:#d62728&apos;&gt;回滚失败（%1）：&lt;/b&gt;%2。设备保留原有校准；%3。</translation>
+    </message>
+</context>
+<context>
     <name>magcal::ui::LiveDashboard</name>
     <message>
         <source>Field magnitude |B|</source>
@@ -896,6 +1078,10 @@
         <source>World magnetic model unavailable: %1</source>
         <translation>世界地磁模型不可用：%1</translation>
     </message>
+    <message>
+        <source>&amp;History...</source>
+        <translation>历史(&amp;H)...</translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::PreferencesDialog</name>
@@ -926,6 +1112,18 @@
     <message>
         <source>Language</source>
         <translation>语言</translation>
+    </message>
+    <message>
+        <source>A SQLite file, or a PostgreSQL connection string (postgresql://user@host/db or host=... dbname=...) for a history several stations share. Empty: %1</source>
+        <translation>SQLite 文件；多个工位共享历史时，填写 PostgreSQL 连接字符串（postgresql://user@host/db 或 host=... dbname=...）。留空：%1</translation>
+    </message>
+    <message>
+        <source>History database</source>
+        <translation>历史数据库</translation>
+    </message>
+    <message>
+        <source>Station name</source>
+        <translation>工位名称</translation>
     </message>
 </context>
 <context>
