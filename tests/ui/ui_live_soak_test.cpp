@@ -26,11 +26,13 @@ constexpr double kReferenceRateHz = 1000.0;  // an MTi's highest output rate
 constexpr int kSampleEverySeconds = 5;       // one row of the table
 // The goal: a person does not notice a 50 ms hitch in a live view (three 60 Hz frames).
 constexpr double kMaxStallMs = 50.0;
-// The first kWarmUpSeconds fill the dashboard's bounded buffers (60 s chart windows, the thinned
-// cloud, the error-vs-heading ring), so growth is measured from then on. The whole dashboard at its
-// bounds holds a few MiB (docs/workstation.md, "Memory in live mode"); kMaxGrowthMiB allows that
-// plus allocator slack, and a leak of one sample's worth per sample (~100 B at 1.1 kHz) exceeds
-// it within ~2 min.
+// Growth is measured over the second half of the run (from kWarmUpSeconds at least): the
+// dashboard's buffers fill first (60 s chart windows, the 100 s error-vs-heading ring, the raw
+// samples up to 200 000 = 2000 s at 100 Hz; docs/workstation.md, "Memory in live mode"), which a
+// one-hour run's first half covers. In the one-hour run RSS rose 36 MiB in the first 1000 s,
+// levelling off (+0.9 MiB from 900 to 1045 s); kMaxGrowthMiB allows the still-filling buffers of
+// a short run plus allocator slack, and a leak of ~100 B per sample (1.1 kHz) exceeds it within
+// a few minutes.
 constexpr double kWarmUpSeconds = 10.0;
 constexpr double kMaxGrowthMiB = 24.0;
 // Rates within 10 %: the loaded 2-core CI machine delays threads but the simulators pace by the
@@ -104,7 +106,7 @@ class LiveSoakTest : public QObject {
     magcal::test::StallMonitor whole, second;
     whole.start();
     std::vector<double> perSecondStallMs;
-    double rssStart = rssMiB(), rssAfterWarmUp = 0, rssMax = rssStart;
+    double rssStart = rssMiB(), rssAfterWarmUp = 0, rssMax = rssStart, warmUpEnd = 0;
     QElapsedTimer clock;
     clock.start();
     // CPU use of the whole process and of the GUI thread (the main thread's task entry), so a
@@ -123,7 +125,10 @@ class LiveSoakTest : public QObject {
       perSecondStallMs.push_back(second.longestStallMs());
       const double rss = rssMiB();
       rssMax = std::max(rssMax, rss);
-      if (rssAfterWarmUp == 0 && s >= kWarmUpSeconds) rssAfterWarmUp = rss;
+      if (rssAfterWarmUp == 0 && s >= std::max(kWarmUpSeconds, seconds / 2)) {
+        rssAfterWarmUp = rss;
+        warmUpEnd = s;
+      }
       if (s % kSampleEverySeconds == 0) {
         const auto ahrs = window.session()->status(DeviceRole::Ahrs);
         const auto ref = window.session()->status(DeviceRole::Reference);
@@ -154,14 +159,14 @@ class LiveSoakTest : public QObject {
     const double rssEnd = rssMiB();
     const double growth = rssEnd - rssAfterWarmUp;
     std::printf(
-        "summary: %.0f s, RSS start %.1f MiB, after warm-up %.1f, end %.1f, max %.1f (growth "
-        "after warm-up %.1f MiB = %.1f MiB/h); longest stall %.1f ms, per-second stall p50 %.1f "
+        "summary: %.0f s, RSS start %.1f MiB, at half-time %.1f, end %.1f, max %.1f (growth "
+        "over the second half %.1f MiB = %.1f MiB/h); longest stall %.1f ms, per-second stall p50 "
+        "%.1f "
         "p99 %.1f ms; AHRS %.1f Hz %llu samples (%llu lost, %llu bad); reference %.1f Hz %llu "
         "samples (%llu lost, %llu bad); %zu paired\n",
         elapsed, rssStart, rssAfterWarmUp, rssEnd, rssMax, growth,
-        elapsed > kWarmUpSeconds ? growth * 3600 / (elapsed - kWarmUpSeconds) : 0.0,
-        whole.longestStallMs(), percentile(perSecondStallMs, 0.5),
-        percentile(perSecondStallMs, 0.99), ahrs.rateHz,
+        elapsed > warmUpEnd ? growth * 3600 / (elapsed - warmUpEnd) : 0.0, whole.longestStallMs(),
+        percentile(perSecondStallMs, 0.5), percentile(perSecondStallMs, 0.99), ahrs.rateHz,
         static_cast<unsigned long long>(ahrs.samples),
         static_cast<unsigned long long>(ahrs.lostFrames),
         static_cast<unsigned long long>(ahrs.checksumErrors), ref.rateHz,
