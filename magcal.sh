@@ -97,13 +97,13 @@ cmd_sanitize() {
   log "AddressSanitizer + UndefinedBehaviorSanitizer: $asan"
   sanitize_configure "$asan" address
   cmake --build "$asan" -j "$(nproc)"
-  ctest --test-dir "$asan" -L sanitize-address --output-on-failure -j 2
+  ctest --test-dir "$asan" -L "^sanitize$" --output-on-failure -j 2
   log "ThreadSanitizer (threaded tests only): $tsan"
   sanitize_configure "$tsan" thread
   cmake --build "$tsan" -j "$(nproc)" --target magcal magcal-sim "${SANITIZE_TSAN_TESTS[@]}"
   local only
   only=$(IFS='|'; echo "${SANITIZE_TSAN_TESTS[*]}")
-  ctest --test-dir "$tsan" -L sanitize-thread -R "^($only)[.]" --output-on-failure -j 2
+  ctest --test-dir "$tsan" -L "^sanitize$" -R "^($only)[.]" --output-on-failure -j 2
 }
 
 cmd_package() {

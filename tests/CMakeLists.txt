@@ -11,11 +11,11 @@ function(magcal_add_gtest name)
     MAGCAL_TEST_DATA_DIR="${MAGCAL_TEST_DATA_DIR}"
     MAGCAL_RESOURCES_DIR="${MAGCAL_RESOURCES_DIR}"
     MAGCAL_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  # In a sanitizer tree every test case carries the label sanitize-<kind> and a shorter timeout
+  # In a sanitizer tree every test case carries the label sanitize and a shorter timeout
   # (a case that hangs under the sanitizer must fail, not hold CI for ten minutes).
   if(MAGCAL_SANITIZE)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_PREFIX "${name}."
-      PROPERTIES TIMEOUT ${MAGCAL_SANITIZE_TEST_TIMEOUT} LABELS "sanitize;sanitize-${MAGCAL_SANITIZE}")
+      PROPERTIES TIMEOUT ${MAGCAL_SANITIZE_TEST_TIMEOUT} LABELS sanitize)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
