@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/calibration/dip_calibration.h"
+#include "core/calibration/field_uniformity.h"
 #include "core/calibration/fit_context.h"
 #include "core/calibration/fit_quality.h"
 #include "core/calibration/model_choice.h"
@@ -245,6 +246,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   result.predictedHeadingErrorDeg = h.totalDeg;
   judgeHeading(result);
   judgeRejection(result);
+  judgeFieldUniformity(result, samples, options, excluded);
   if (!context.gyro.note.empty()) result.verdict.warnings.push_back(context.gyro.note);
   if (!dipNote.empty()) result.verdict.warnings.push_back(dipNote);
   writeSummary(result);

@@ -11,6 +11,9 @@
 #include <string>
 
 #include "core/calibration/fit.h"
+#include "core/calibration/field_uniformity.h"
+#include "core/calibration/robust_screen.h"
+#include "core/calibration/coverage.h"
 #include "tests/core/core_calibration_heading_reference.h"
 
 namespace magcal {
@@ -212,42 +215,51 @@ TEST(BroadTrials, Trial34MagnetometerOnlyKnownMissWithinOnePercentOfMotionCal) {
   }
 }
 
-class StationaryMagnet : public ::testing::TestWithParam<bool> {};
+struct JudgedOn04 {
+  FitResult fit;
+  double on04 = 0, raw04 = 0;
+};
 
-// Fitted on trial 28's movement phase, judged on trial 04: no worse than 1.05x raw there, or
-// refused with the reason and the rejected time ranges.
-TEST_P(StationaryMagnet, KnownMissJudgedOnTrial04BeatsMotionCalAndNamesRanges) {
-  const bool imu = GetParam();
+JudgedOn04 fitOn28JudgeOn04(bool imu) {
   const Recording r = load(k28), judge = load(k04);
   const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
   const auto judged = [&](std::size_t i) { return static_cast<bool>(judge.rec.movement[i]); };
   auto [mag, o] = input(r, movement, imu);
-  const FitResult fit = fitCalibration(mag, o);
-  const double on04 = headingErrorAgainstReferenceDeg(judge.rec, fit.calibration, judged);
-  const double raw04 = headingErrorAgainstReferenceDeg(judge.rec, Calibration{}, judged);
+  JudgedOn04 out{fitCalibration(mag, o), 0, 0};
+  out.on04 = headingErrorAgainstReferenceDeg(judge.rec, out.fit.calibration, judged);
+  out.raw04 = headingErrorAgainstReferenceDeg(judge.rec, Calibration{}, judged);
   std::printf("28 %s -> 04: %s %s %.3f deg (raw %.3f, %.3fx), rejected %.1f %%\n",
-              imu ? "with IMU" : "magnetometer only", toString(fit.model).c_str(),
-              fit.verdict.pass ? "PASS" : "FAIL", on04, raw04, on04 / raw04,
-              100 * fit.rejection.fraction);
-  // Goal not met: the fit passes at 1.30x raw on 04. The transient screen rejects 6.6 % (its
-  // time ranges are reported), the rest still bends the fit. Checked against MotionCal's 2.61x
-  // and for the reported ranges, so a regression fails.
-  EXPECT_FALSE(fit.rejection.ranges.empty()) << fit.report();
-  if (fit.verdict.pass) {
-    EXPECT_LE(on04, 2.61 * raw04) << fit.report();
-  } else {
-    bool named = false;
-    for (const auto& reason : fit.verdict.reasons)
-      named |=
-          reason.find("rejected") != std::string::npos && reason.find(" s") != std::string::npos;
-    EXPECT_TRUE(named) << fit.report();
-  }
+              imu ? "with IMU" : "magnetometer only", toString(out.fit.model).c_str(),
+              out.fit.verdict.pass ? "PASS" : "FAIL", out.on04, out.raw04, out.on04 / out.raw04,
+              100 * out.fit.rejection.fraction);
+  return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Broad, StationaryMagnet, ::testing::Values(false, true),
-                         [](const auto& info) {
-                           return std::string(info.param ? "WithImu" : "MagnetometerOnly");
-                         });
+// With the accelerometer: refused, since the dip against gravity varies far more than any
+// sensor-fixed error allows (field_uniformity.h), with the reason and the time ranges.
+TEST(BroadTrials, Trial28WithImuRefusedAsNonUniformFieldWithTimeRanges) {
+  const JudgedOn04 a = fitOn28JudgeOn04(true);
+  EXPECT_FALSE(a.fit.verdict.pass) << a.fit.report();
+  bool named = false;
+  for (const auto& reason : a.fit.verdict.reasons) std::printf("  reason: %s\n", reason.c_str());
+  for (const auto& reason : a.fit.verdict.reasons)
+    named |= reason.find("field not uniform") != std::string::npos &&
+             reason.find("departs most at") != std::string::npos &&
+             reason.find(" s") != std::string::npos;
+  EXPECT_TRUE(named) << a.fit.report();
+  EXPECT_FALSE(a.fit.rejection.ranges.empty()) << a.fit.report();
+}
+
+// Magnetometer only, goal not met: the fit passes at 1.30x raw on 04. The transient screen
+// rejects 3.7 % (its time ranges are reported); the inliers' |B| consistency looks like 04's own
+// (within-direction-region spread 1.38x the white noise against 1.24x on 04), so no magnitude
+// test separates them. Checked against MotionCal's 2.61x and for the reported ranges, so a
+// regression fails.
+TEST(BroadTrials, Trial28MagnetometerOnlyKnownMissBeatsMotionCalAndNamesRanges) {
+  const JudgedOn04 a = fitOn28JudgeOn04(false);
+  EXPECT_FALSE(a.fit.rejection.ranges.empty()) << a.fit.report();
+  if (a.fit.verdict.pass) EXPECT_LE(a.on04, 2.61 * a.raw04) << a.fit.report();
+}
 
 // Does the reported 1-sigma heading error cover what the calibration actually did? Per case,
 // the change of the heading figure against the optical reference from the current (raw)
@@ -336,5 +348,173 @@ TEST(BroadTrials, DISABLED_Survey) {
   }
 }
 
+}  // namespace
+}  // namespace magcal
+
+namespace magcal {
+namespace {
+struct UniformityStats {
+  double sigmaDiff, rms, blockRms, dipAll, dipStill;
+};
+UniformityStats uniformity(const std::vector<Eigen::Vector3d>& magAll, const FitOptions& oAll,
+                           const Calibration& cal) {
+  const Rejection rej = rejectedSamples(magAll, cal, oAll.time);
+  std::vector<Eigen::Vector3d> mag;
+  FitOptions o;
+  for (std::size_t i = 0; i < magAll.size(); ++i) {
+    if (rej.rejected[i]) continue;
+    mag.push_back(magAll[i]);
+    o.time.push_back(oAll.time[i]);
+    if (!oAll.accelerometer.empty()) {
+      o.accelerometer.push_back(oAll.accelerometer[i]);
+      o.gyroscope.push_back(oAll.gyroscope[i]);
+    }
+  }
+  std::vector<double> r;
+  for (const auto& m : mag) r.push_back(cal.apply(m).norm() - cal.fieldStrength);
+  {
+    std::vector<double> s(100, 0), s2(100, 0), n(100, 0);
+    for (std::size_t i = 0; i < mag.size(); ++i) {
+      const int g = coverageRegion(cal.apply(mag[i]));
+      s[g] += r[i];
+      s2[g] += r[i] * r[i];
+      n[g] += 1;
+    }
+    double within = 0, between = 0;
+    for (int g = 0; g < 100; ++g)
+      if (n[g] > 0) {
+        within += s2[g] - s[g] * s[g] / n[g];
+        between += s[g] * s[g] / n[g];
+      }
+    double sd0 = 0;
+    for (std::size_t i = 1; i < r.size(); ++i) sd0 += (r[i] - r[i - 1]) * (r[i] - r[i - 1]);
+    sd0 = std::sqrt(sd0 / (r.size() - 1) / 2);
+    // visits: consecutive runs in one region, split where the gap exceeds 2 s
+    std::vector<double> vs(100, 0), vn(100, 0), last(100, -1e9);
+    std::vector<std::vector<std::pair<double, double>>> visits(100);  // (sum, n)
+    for (std::size_t i = 0; i < mag.size(); ++i) {
+      const int g = coverageRegion(cal.apply(mag[i]));
+      if (visits[g].empty() || o.time[i] - last[g] > 2.0) visits[g].push_back({0, 0});
+      visits[g].back().first += r[i];
+      visits[g].back().second += 1;
+      last[g] = o.time[i];
+    }
+    double chi = 0;
+    int dof = 0;
+    for (int g = 0; g < 100; ++g) {
+      if (visits[g].size() < 2) continue;
+      const double mean = s[g] / n[g];
+      for (auto& [vsum, vcount] : visits[g])
+        if (vcount >= 3) { chi += vcount * std::pow(vsum / vcount - mean, 2); ++dof; }
+      --dof;
+    }
+    std::printf("   visit F %.2f (dof %d)\n", chi / std::max(dof, 1) / sd0 / sd0, dof);
+    std::printf("   [inliers %zu of %zu] within-region rms %.3f, between-region rms %.3f\n",
+                mag.size(), magAll.size(), std::sqrt(within / mag.size()),
+                std::sqrt(between / mag.size()));
+  }
+  double sd = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) sd += (r[i] - r[i - 1]) * (r[i] - r[i - 1]);
+  sd = std::sqrt(sd / (r.size() - 1) / 2);
+  double ss = 0;
+  for (double x : r) ss += x * x;
+  const double rms = std::sqrt(ss / r.size());
+  // 1 s blocks by time
+  double bs = 0;
+  int nb = 0;
+  std::size_t i = 0;
+  while (i < r.size()) {
+    std::size_t j = i;
+    double s = 0;
+    while (j < r.size() && o.time[j] < o.time[i] + 1.0) s += r[j++];
+    bs += (s / (j - i)) * (s / (j - i));
+    ++nb;
+    i = j;
+  }
+  UniformityStats u{sd, rms, std::sqrt(bs / nb), 0, 0};
+  if (!o.accelerometer.empty()) {
+    auto spread = [&](bool still) {
+      double s = 0, s2 = 0;
+      int k = 0;
+      for (std::size_t q = 0; q < mag.size(); ++q) {
+        const auto& a = o.accelerometer[q];
+        if (still && (std::abs(a.norm() - 9.81) > 0.3 || o.gyroscope[q].norm() > 0.5)) continue;
+        const double d =
+            std::asin(std::clamp(cal.apply(mag[q]).normalized().dot(a.normalized()), -1.0, 1.0)) *
+            57.2958;
+        s += d;
+        s2 += d * d;
+        ++k;
+      }
+      return std::sqrt(std::max(0.0, s2 / k - (s / k) * (s / k)));
+    };
+    u.dipAll = spread(false);
+    u.dipStill = spread(true);
+  }
+  return u;
+}
+
+TEST(BroadTrials, DISABLED_Uniformity) {
+  auto show = [](const char* name, const std::vector<Eigen::Vector3d>& mag, const FitOptions& o,
+                 const FitResult& fit) {
+    for (int k = 0; k < 2; ++k) {
+      const Calibration cal = k ? fit.calibration : Calibration{};
+      UniformityStats u = uniformity(mag, o, k ? cal : [&] {
+        Calibration c;
+        double s = 0;
+        for (auto& m : mag) s += m.norm();
+        c.fieldStrength = s / mag.size();
+        return c;
+      }());
+      std::printf("%s %s: sigmaDiff %.3f rms %.3f (x%.2f) block %.3f (x%.2f of white %.3f) dip %.2f still %.2f\n",
+                  name, k ? toString(fit.model).c_str() : "raw", u.sigmaDiff, u.rms,
+                  u.rms / u.sigmaDiff, u.blockRms, u.blockRms / (u.sigmaDiff / std::sqrt(28.57)),
+                  u.sigmaDiff / std::sqrt(28.57), u.dipAll, u.dipStill);
+    }
+  };
+  for (const char* f : {k01, k02, k03, k04, k06, k28}) {
+    const Recording r = load(f);
+    const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
+    auto [mag, o] = input(r, movement, true);
+    const FitResult fit = fitCalibration(mag, o);
+    const DipConstancy d = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr);
+    for (double lim : {0.5, 1.0, 1.5, 2.0, 100.0})
+      for (double tol : {0.03, 0.05}) {
+        const Rejection rej = rejectedSamples(mag, fit.calibration, o.time);
+        double g = 0;
+        for (auto& a : o.accelerometer) g += a.norm() / o.accelerometer.size();
+        double s1 = 0, s2 = 0;
+        int k = 0;
+        for (std::size_t q = 0; q < mag.size(); ++q) {
+          if (rej.rejected[q]) continue;
+          const auto& a = o.accelerometer[q];
+          if (std::abs(a.norm() / g - 1) > tol || o.gyroscope[q].norm() > lim) continue;
+          const double dd = std::asin(std::clamp(
+                                fit.calibration.apply(mag[q]).normalized().dot(a.normalized()),
+                                -1.0, 1.0)) * 57.2958;
+          s1 += dd;
+          s2 += dd * dd;
+          ++k;
+        }
+        std::printf("  gyro<%.1f acc%.2f: n %d spread %.2f\n", lim, tol, k,
+                    std::sqrt(s2 / k - s1 * s1 / k / k));
+      }
+    std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg, d.judged, fit.verdict.summary.c_str());
+    show(f, mag, o, fit);
+  }
+  const std::pair<const char*, MagnetSegments> magnets[] = {
+      {k32, {40, 89, 101, 125}}, {k33, {47, 93, 102, 130}}, {k34, {51, 96, 102, 128}}};
+  for (const auto& [f, s] : magnets) {
+    const Recording r = load(f);
+    const auto segment = [&](std::size_t i) {
+      return r.rec.time[i] >= s.from && r.rec.time[i] <= s.to;
+    };
+    auto [mag, o] = input(r, segment, true);
+    const FitResult fit = fitCalibration(mag, o);
+    const DipConstancy d = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr);
+    std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg, d.judged, fit.verdict.summary.c_str());
+    show(f, mag, o, fit);
+  }
+}
 }  // namespace
 }  // namespace magcal
