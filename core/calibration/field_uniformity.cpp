@@ -80,9 +80,8 @@ DipConstancy quasiStaticDipConstancy(const Calibration& calibration,
     }
     last = i;
   }
-  std::stable_sort(d.departures.begin(), d.departures.end(), [](const auto& a, const auto& b) {
-    return a.end - a.begin > b.end - b.begin;
-  });
+  std::stable_sort(d.departures.begin(), d.departures.end(),
+                   [](const auto& a, const auto& b) { return a.end - a.begin > b.end - b.begin; });
   return d;
 }
 

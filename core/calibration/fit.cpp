@@ -208,6 +208,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
         if (!context.gyro.note.empty()) dip->verdict.warnings.push_back(context.gyro.note);
         dip->heading.noiseDeg = dip->heading.totalDeg = dip->predictedHeadingErrorDeg;
         dip->rejection = rejection;
+        judgeFieldUniformity(*dip, samples, options, nullptr);
         writeSummary(*dip);
         return *dip;
       }
@@ -239,7 +240,9 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   } else {
     h.noiseDeg = c.noiseSigmaDeg;
     h.coverageDeg = c.coverageSigmaDeg;
-    h.modelDeg = c.biasDeg;
+    h.modelDeg = chosen == choice.reference
+                     ? referenceModelErrorDeg(candidates, chosen, heading, context.gapsPercent)
+                     : c.biasDeg;
   }
   h.totalDeg =
       std::sqrt(h.noiseDeg * h.noiseDeg + h.coverageDeg * h.coverageDeg + h.modelDeg * h.modelDeg);

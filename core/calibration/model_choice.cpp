@@ -176,6 +176,22 @@ Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& h
   return {chosen, ref};
 }
 
+double referenceModelErrorDeg(const std::vector<Candidate>& candidates, std::size_t chosen,
+                              const HeadingProbe& heading, double gapsPercent) {
+  const Candidate& c = candidates[chosen];
+  if (c.keep() || gapsPercent > kSparseGapsPercent) return 0.0;
+  const Candidate* richer = nullptr;
+  for (const auto& x : candidates)
+    if (!x.keep() && x.gyroscopePrior == c.gyroscopePrior && x.model > c.model &&
+        (!richer || x.model < richer->model))
+      richer = &x;
+  if (!richer) return 0.0;
+  const double d = heading(richer->calibration, c.calibration);
+  const double extra =
+      std::max(0.0, richer->sigmaDeg() * richer->sigmaDeg() - c.sigmaDeg() * c.sigmaDeg());
+  return std::sqrt(std::max(0.0, d * d - extra));
+}
+
 std::vector<ModelCandidate> reportRows(const std::vector<Candidate>& candidates,
                                        std::size_t chosen) {
   std::vector<ModelCandidate> rows;

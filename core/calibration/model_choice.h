@@ -86,6 +86,19 @@ struct Choice {
 Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& heading,
                        bool narrowTilt, double gapsPercent);
 
+/// Model error of a chosen candidate that is its own reference (its bias against itself is 0 by
+/// construction): the heading difference to the next richer fitted model (same gyroscope
+/// prior) beyond what that model's extra uncertainty explains, sqrt(max(0, D^2 - max(0,
+/// s_rich^2 - s^2))), the same nested-fit argument as the bias. 0 when nothing richer was
+/// fitted (the richest model, a forced model) and on sparse data (gaps > kSparseGapsPercent),
+/// where the richer fits extrapolate into unseen directions and their difference says more
+/// about them than about the reference (BROAD 33 with IMU: diag+gyro 1.86 deg away from
+/// sphere+gyro, whose actual change is 0.43 deg). No new constant; the term was added after
+/// seeing the BROAD magnet trials' coverage (sphere chosen, sigma 0.17-0.29 deg, actual change
+/// 0.32-0.64 deg), so BROAD does not test it independently.
+double referenceModelErrorDeg(const std::vector<Candidate>& candidates, std::size_t chosen,
+                              const HeadingProbe& heading, double gapsPercent);
+
 /// The report rows (ModelCandidate) of the candidates.
 std::vector<ModelCandidate> reportRows(const std::vector<Candidate>& candidates,
                                        std::size_t chosen);

@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <string>
 
-#include "core/calibration/fit.h"
-#include "core/calibration/field_uniformity.h"
-#include "core/calibration/robust_screen.h"
 #include "core/calibration/coverage.h"
+#include "core/calibration/field_uniformity.h"
+#include "core/calibration/fit.h"
+#include "core/calibration/robust_screen.h"
 #include "tests/core/core_calibration_heading_reference.h"
 
 namespace magcal {
@@ -405,7 +405,10 @@ UniformityStats uniformity(const std::vector<Eigen::Vector3d>& magAll, const Fit
       if (visits[g].size() < 2) continue;
       const double mean = s[g] / n[g];
       for (auto& [vsum, vcount] : visits[g])
-        if (vcount >= 3) { chi += vcount * std::pow(vsum / vcount - mean, 2); ++dof; }
+        if (vcount >= 3) {
+          chi += vcount * std::pow(vsum / vcount - mean, 2);
+          ++dof;
+        }
       --dof;
     }
     std::printf("   visit F %.2f (dof %d)\n", chi / std::max(dof, 1) / sd0 / sd0, dof);
@@ -459,17 +462,20 @@ TEST(BroadTrials, DISABLED_Uniformity) {
                  const FitResult& fit) {
     for (int k = 0; k < 2; ++k) {
       const Calibration cal = k ? fit.calibration : Calibration{};
-      UniformityStats u = uniformity(mag, o, k ? cal : [&] {
-        Calibration c;
-        double s = 0;
-        for (auto& m : mag) s += m.norm();
-        c.fieldStrength = s / mag.size();
-        return c;
-      }());
-      std::printf("%s %s: sigmaDiff %.3f rms %.3f (x%.2f) block %.3f (x%.2f of white %.3f) dip %.2f still %.2f\n",
-                  name, k ? toString(fit.model).c_str() : "raw", u.sigmaDiff, u.rms,
-                  u.rms / u.sigmaDiff, u.blockRms, u.blockRms / (u.sigmaDiff / std::sqrt(28.57)),
-                  u.sigmaDiff / std::sqrt(28.57), u.dipAll, u.dipStill);
+      UniformityStats u = uniformity(
+          mag, o, k ? cal : [&] {
+            Calibration c;
+            double s = 0;
+            for (auto& m : mag) s += m.norm();
+            c.fieldStrength = s / mag.size();
+            return c;
+          }());
+      std::printf(
+          "%s %s: sigmaDiff %.3f rms %.3f (x%.2f) block %.3f (x%.2f of white %.3f) dip %.2f still "
+          "%.2f\n",
+          name, k ? toString(fit.model).c_str() : "raw", u.sigmaDiff, u.rms, u.rms / u.sigmaDiff,
+          u.blockRms, u.blockRms / (u.sigmaDiff / std::sqrt(28.57)), u.sigmaDiff / std::sqrt(28.57),
+          u.dipAll, u.dipStill);
     }
   };
   for (const char* f : {k01, k02, k03, k04, k06, k28}) {
@@ -489,9 +495,10 @@ TEST(BroadTrials, DISABLED_Uniformity) {
           if (rej.rejected[q]) continue;
           const auto& a = o.accelerometer[q];
           if (std::abs(a.norm() / g - 1) > tol || o.gyroscope[q].norm() > lim) continue;
-          const double dd = std::asin(std::clamp(
-                                fit.calibration.apply(mag[q]).normalized().dot(a.normalized()),
-                                -1.0, 1.0)) * 57.2958;
+          const double dd =
+              std::asin(std::clamp(fit.calibration.apply(mag[q]).normalized().dot(a.normalized()),
+                                   -1.0, 1.0)) *
+              57.2958;
           s1 += dd;
           s2 += dd * dd;
           ++k;
@@ -499,7 +506,8 @@ TEST(BroadTrials, DISABLED_Uniformity) {
         std::printf("  gyro<%.1f acc%.2f: n %d spread %.2f\n", lim, tol, k,
                     std::sqrt(s2 / k - s1 * s1 / k / k));
       }
-    std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg, d.judged, fit.verdict.summary.c_str());
+    std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg,
+                d.judged, fit.verdict.summary.c_str());
     show(f, mag, o, fit);
   }
   const std::pair<const char*, MagnetSegments> magnets[] = {
@@ -512,8 +520,84 @@ TEST(BroadTrials, DISABLED_Uniformity) {
     auto [mag, o] = input(r, segment, true);
     const FitResult fit = fitCalibration(mag, o);
     const DipConstancy d = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr);
-    std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg, d.judged, fit.verdict.summary.c_str());
+    std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg,
+                d.judged, fit.verdict.summary.c_str());
     show(f, mag, o, fit);
+  }
+}
+}  // namespace
+}  // namespace magcal
+
+namespace magcal {
+namespace {
+TEST(BroadTrials, DISABLED_HeadingChangeShape) {
+  for (const char* f : {k01, k02, k03, k04, k06}) {
+    const Recording r = load(f);
+    const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
+    auto [mag, o] = input(r, movement, true);
+    for (auto m : {FitModel::Sphere, FitModel::Diagonal, FitModel::Full}) {
+      o.model = m;
+      const FitResult fit = fitCalibration(mag, o);
+      double s = 0, s2 = 0;
+      for (std::size_t i = 0; i < mag.size(); ++i) {
+        const Eigen::Vector3d n = o.accelerometer[i].normalized();
+        const Eigen::Vector3d fa = mag[i], fb = fit.calibration.apply(mag[i]);
+        const Eigen::Vector3d ha = fa - n.dot(fa) * n, hb = fb - n.dot(fb) * n;
+        const double e = std::atan2(ha.cross(hb).dot(n), ha.dot(hb)) * 57.2958;
+        s += e;
+        s2 += e * e;
+      }
+      const double k = mag.size();
+      const double dipKeep = quasiStaticDipConstancy(Calibration{}, mag, o, nullptr).spreadDeg;
+      const double dipFit = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr).spreadDeg;
+      std::printf("   dip spread keep %.3f fit %.3f (%+.3f)\n", dipKeep, dipFit, dipFit - dipKeep);
+      std::printf(
+          "%.2s %s: change rms %.3f mean %+.3f shape %.3f; sigma %.3f; actual %.3f (raw %.3f)\n", f,
+          toString(m).c_str(), std::sqrt(s2 / k), s / k, std::sqrt(s2 / k - s * s / k / k),
+          fit.predictedHeadingErrorDeg,
+          headingErrorAgainstReferenceDeg(r.rec, fit.calibration, movement),
+          headingErrorAgainstReferenceDeg(r.rec, Calibration{}, movement));
+    }
+  }
+}
+}  // namespace
+}  // namespace magcal
+
+namespace magcal {
+namespace {
+double headingDiff(const Calibration& a, const Calibration& b,
+                   const std::vector<Eigen::Vector3d>& mag,
+                   const std::vector<Eigen::Vector3d>& acc) {
+  double s2 = 0;
+  for (std::size_t i = 0; i < mag.size(); ++i) {
+    const Eigen::Vector3d n = acc[i].normalized();
+    const Eigen::Vector3d fa = a.apply(mag[i]), fb = b.apply(mag[i]);
+    const Eigen::Vector3d ha = fa - n.dot(fa) * n, hb = fb - n.dot(fb) * n;
+    const double e = std::atan2(ha.cross(hb).dot(n), ha.dot(hb)) * 57.2958;
+    s2 += e * e;
+  }
+  return std::sqrt(s2 / mag.size());
+}
+TEST(BroadTrials, DISABLED_HalfSplit) {
+  for (const char* f : {k01, k02, k03, k04, k06}) {
+    const Recording r = load(f);
+    const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
+    auto [mag, o] = input(r, movement, true);
+    for (auto m : {FitModel::Sphere, FitModel::Full}) {
+      FitOptions oo;
+      oo.model = m;
+      const FitResult all = fitCalibration(mag, oo);
+      const std::size_t h = mag.size() / 2;
+      std::vector<Eigen::Vector3d> a(mag.begin(), mag.begin() + h), b(mag.begin() + h, mag.end());
+      const FitResult fa = fitCalibration(a, oo), fb = fitCalibration(b, oo);
+      std::printf(
+          "%.2s %s: keep->all %.3f, half A vs B %.3f, A vs all %.3f, sigma(all) %.3f sigma(A) "
+          "%.3f\n",
+          f, toString(m).c_str(), headingDiff(Calibration{}, all.calibration, mag, o.accelerometer),
+          headingDiff(fa.calibration, fb.calibration, mag, o.accelerometer),
+          headingDiff(fa.calibration, all.calibration, mag, o.accelerometer),
+          all.predictedHeadingErrorDeg, fa.predictedHeadingErrorDeg);
+    }
   }
 }
 }  // namespace
