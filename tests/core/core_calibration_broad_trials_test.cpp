@@ -258,7 +258,9 @@ TEST(BroadTrials, Trial28WithImuRefusedAsNonUniformFieldWithTimeRanges) {
 TEST(BroadTrials, Trial28MagnetometerOnlyKnownMissBeatsMotionCalAndNamesRanges) {
   const JudgedOn04 a = fitOn28JudgeOn04(false);
   EXPECT_FALSE(a.fit.rejection.ranges.empty()) << a.fit.report();
-  if (a.fit.verdict.pass) EXPECT_LE(a.on04, 2.61 * a.raw04) << a.fit.report();
+  if (a.fit.verdict.pass) {
+    EXPECT_LE(a.on04, 2.61 * a.raw04) << a.fit.report();
+  }
 }
 
 // Does the reported 1-sigma heading error cover what the calibration actually did? Per case,
@@ -348,11 +350,11 @@ TEST(BroadTrials, DISABLED_Survey) {
   }
 }
 
-}  // namespace
-}  // namespace magcal
-
-namespace magcal {
-namespace {
+// Surveys behind docs/calibration-method.md (figures, not goals): DISABLED_Uniformity shows
+// which consistency statistics separate BROAD 28 from the clean trials (the dip against the
+// accelerometer does; |B| within direction regions and across visits does not, 04 is as
+// inconsistent); DISABLED_HeadingChangeShape shows that neither dip constancy nor a constant
+// heading offset separates 02 (where every fit is worse than raw) from 01/04.
 struct UniformityStats {
   double sigmaDiff, rms, blockRms, dipAll, dipStill;
 };
@@ -484,28 +486,6 @@ TEST(BroadTrials, DISABLED_Uniformity) {
     auto [mag, o] = input(r, movement, true);
     const FitResult fit = fitCalibration(mag, o);
     const DipConstancy d = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr);
-    for (double lim : {0.5, 1.0, 1.5, 2.0, 100.0})
-      for (double tol : {0.03, 0.05}) {
-        const Rejection rej = rejectedSamples(mag, fit.calibration, o.time);
-        double g = 0;
-        for (auto& a : o.accelerometer) g += a.norm() / o.accelerometer.size();
-        double s1 = 0, s2 = 0;
-        int k = 0;
-        for (std::size_t q = 0; q < mag.size(); ++q) {
-          if (rej.rejected[q]) continue;
-          const auto& a = o.accelerometer[q];
-          if (std::abs(a.norm() / g - 1) > tol || o.gyroscope[q].norm() > lim) continue;
-          const double dd =
-              std::asin(std::clamp(fit.calibration.apply(mag[q]).normalized().dot(a.normalized()),
-                                   -1.0, 1.0)) *
-              57.2958;
-          s1 += dd;
-          s2 += dd * dd;
-          ++k;
-        }
-        std::printf("  gyro<%.1f acc%.2f: n %d spread %.2f\n", lim, tol, k,
-                    std::sqrt(s2 / k - s1 * s1 / k / k));
-      }
     std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg,
                 d.judged, fit.verdict.summary.c_str());
     show(f, mag, o, fit);
@@ -525,11 +505,7 @@ TEST(BroadTrials, DISABLED_Uniformity) {
     show(f, mag, o, fit);
   }
 }
-}  // namespace
-}  // namespace magcal
 
-namespace magcal {
-namespace {
 TEST(BroadTrials, DISABLED_HeadingChangeShape) {
   for (const char* f : {k01, k02, k03, k04, k06}) {
     const Recording r = load(f);
@@ -557,46 +533,6 @@ TEST(BroadTrials, DISABLED_HeadingChangeShape) {
           fit.predictedHeadingErrorDeg,
           headingErrorAgainstReferenceDeg(r.rec, fit.calibration, movement),
           headingErrorAgainstReferenceDeg(r.rec, Calibration{}, movement));
-    }
-  }
-}
-}  // namespace
-}  // namespace magcal
-
-namespace magcal {
-namespace {
-double headingDiff(const Calibration& a, const Calibration& b,
-                   const std::vector<Eigen::Vector3d>& mag,
-                   const std::vector<Eigen::Vector3d>& acc) {
-  double s2 = 0;
-  for (std::size_t i = 0; i < mag.size(); ++i) {
-    const Eigen::Vector3d n = acc[i].normalized();
-    const Eigen::Vector3d fa = a.apply(mag[i]), fb = b.apply(mag[i]);
-    const Eigen::Vector3d ha = fa - n.dot(fa) * n, hb = fb - n.dot(fb) * n;
-    const double e = std::atan2(ha.cross(hb).dot(n), ha.dot(hb)) * 57.2958;
-    s2 += e * e;
-  }
-  return std::sqrt(s2 / mag.size());
-}
-TEST(BroadTrials, DISABLED_HalfSplit) {
-  for (const char* f : {k01, k02, k03, k04, k06}) {
-    const Recording r = load(f);
-    const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
-    auto [mag, o] = input(r, movement, true);
-    for (auto m : {FitModel::Sphere, FitModel::Full}) {
-      FitOptions oo;
-      oo.model = m;
-      const FitResult all = fitCalibration(mag, oo);
-      const std::size_t h = mag.size() / 2;
-      std::vector<Eigen::Vector3d> a(mag.begin(), mag.begin() + h), b(mag.begin() + h, mag.end());
-      const FitResult fa = fitCalibration(a, oo), fb = fitCalibration(b, oo);
-      std::printf(
-          "%.2s %s: keep->all %.3f, half A vs B %.3f, A vs all %.3f, sigma(all) %.3f sigma(A) "
-          "%.3f\n",
-          f, toString(m).c_str(), headingDiff(Calibration{}, all.calibration, mag, o.accelerometer),
-          headingDiff(fa.calibration, fb.calibration, mag, o.accelerometer),
-          headingDiff(fa.calibration, all.calibration, mag, o.accelerometer),
-          all.predictedHeadingErrorDeg, fa.predictedHeadingErrorDeg);
     }
   }
 }

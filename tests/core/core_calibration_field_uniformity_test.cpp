@@ -52,6 +52,19 @@ TEST(FieldUniformity, CleanSimulatedFamiliesAreNeverRefused) {
   }
 }
 
+// Gross outliers (5 %, 30 uT) are rejected before the dip is judged: still PASS.
+TEST(FieldUniformity, FivePercentOutliersWithAccelerometerStillPass) {
+  for (unsigned seed = 101; seed <= 110; ++seed) {
+    sim::ScenarioOptions so;
+    so.seed = seed;
+    so.outlierFraction = 0.05;
+    const auto d = sim::simulate(so);
+    const FitResult r = fitCalibration(d.mag, withImu(d));
+    EXPECT_FALSE(refusedForUniformity(r)) << r.report();
+    EXPECT_TRUE(r.verdict.pass) << r.report();
+  }
+}
+
 // A large sensor-fixed hard iron moves the sphere, not the dip: not refused.
 TEST(FieldUniformity, SensorFixedHardIronIsNotRefused) {
   sim::ScenarioOptions so;

@@ -30,8 +30,8 @@ TEST(HeadingBand, HoldsTheActualErrorInAboutTwoThirdsOfHeldOutSeeds) {
         in += actual <= r.predictedHeadingErrorDeg;
       }
       std::printf("%s %s: band holds the actual heading error on %d of 30 seeds\n",
-                  sim::toString(scenario).c_str(), accelerometer ? "with accelerometer" : "mag only",
-                  in);
+                  sim::toString(scenario).c_str(),
+                  accelerometer ? "with accelerometer" : "mag only", in);
       inside += in;
       cases += 30;
     }
