@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "core/calibration/dip_calibration.h"
 #include "core/calibration/field_uniformity.h"
@@ -114,6 +115,26 @@ void writeSummary(FitResult& r) {
     r.verdict.summary = "PASS";
 }
 
+// The samples `rejected` leaves, with their per-sample columns.
+std::pair<std::vector<Eigen::Vector3d>, FitOptions> inliersOf(
+    const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+    const std::vector<bool>& rejected) {
+  std::pair<std::vector<Eigen::Vector3d>, FitOptions> out{{}, options};
+  FitOptions& o = out.second;
+  o.accelerometer.clear();
+  o.gyroscope.clear();
+  o.time.clear();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (rejected[i]) continue;
+    out.first.push_back(samples[i]);
+    if (options.accelerometer.size() == samples.size())
+      o.accelerometer.push_back(options.accelerometer[i]);
+    if (options.gyroscope.size() == samples.size()) o.gyroscope.push_back(options.gyroscope[i]);
+    if (options.time.size() == samples.size()) o.time.push_back(options.time[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string toString(FitModel model) {
@@ -147,14 +168,18 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   FitContext context = prepareFit(samples, options);
   if (options.cancelled && options.cancelled()) throw std::runtime_error("cancelled");
 
-  // Robust by default: heavy tails in the algebraic fit's residuals switch the M-estimator on.
-  // The joint dip fit (narrow tilt with an accelerometer) weighs samples itself (dynamic
-  // acceleration, its own mild Cauchy loss), so it is robust only when asked.
+  // Robust by default: heavy tails in the algebraic fit's residuals switch the M-estimator on,
+  // in the joint dip fit (narrow tilt with an accelerometer) too: its own mild Cauchy loss
+  // alone left 5 % gross outliers at 3x the clean heading error (tilt30, 10 seeds: 0.553 deg
+  // against 0.187, 7/10 PASS).
   const Observability& obs = context.observability;
-  const bool dipFit = obs.narrow() && !obs.planar() && !options.accelerometer.empty() &&
-                      options.model != FitModel::Keep;
+  const auto wantsDipFit = [&] {
+    return obs.narrow() && !obs.planar() && !options.accelerometer.empty() &&
+           options.model != FitModel::Keep;
+  };
+  bool dipFit = wantsDipFit();
   const TailScreen tails = screenTails(samples, context.full);
-  const bool robust = options.robust.value_or(tails.heavy && !dipFit);
+  const bool robust = options.robust.value_or(tails.heavy);
   context.base.robust = robust;
   RejectionSummary rejection;
   rejection.robust = robust;
@@ -169,7 +194,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   HeadingProbe heading = headingProbe(samples, options, context);
   Choice choice =
       chooseCandidate(candidates, heading, context.observability.narrow(), context.gapsPercent);
-  if (robust && !dipFit && !candidates[choice.chosen].keep()) {
+  if (robust && !candidates[choice.chosen].keep()) {
     // Samples the robust fit rejects (outliers, transient windows) are left out of a second
     // pass, so they shape neither the fit nor the choice.
     const Rejection first =
@@ -181,6 +206,27 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
       heading = headingProbe(samples, options, context);
       choice =
           chooseCandidate(candidates, heading, context.observability.narrow(), context.gapsPercent);
+      dipFit = wantsDipFit();  // the inliers may show the narrow tilt the outliers hid
+    }
+  }
+  // The joint dip fit weighs samples itself; robust, it is refitted on the inliers of the
+  // anchored choice (plain, so the inner fit rejects nothing more), and the rejection is
+  // reported against the full recording.
+  if (dipFit && robust && !candidates[choice.chosen].keep()) {
+    const Rejection rej =
+        rejectedSamples(samples, candidates[choice.chosen].calibration, options.time);
+    if (rej.count > 0 && rej.fraction <= rejection.failAbove) {
+      auto [inliers, inner] = inliersOf(samples, options, rej.rejected);
+      inner.robust = false;
+      FitResult r = fitCalibration(inliers, inner);
+      rejection.count = rej.count;
+      rejection.fraction = rej.fraction;
+      rejection.ranges = rej.ranges;
+      rejection.rangesInSeconds = options.time.size() == samples.size();
+      r.rejection = rejection;
+      judgeRejection(r);
+      writeSummary(r);
+      return r;
     }
   }
   const std::size_t chosen = choice.chosen;
@@ -201,10 +247,12 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
       }
     dc.magnetometerOnly = reportRows(candidates, chosen);
     dc.folds = &context.folds;
+    FitOptions dipOptions = options;
+    dipOptions.robust = robust;  // the screen's decision, not only the flag
     dc.foldCount = kFitFolds;
     if (richest)
-      if (auto dip = fitNarrowWithDip(samples, options, richest->options, richest->refined, dc, obs,
-                                      dipNote)) {
+      if (auto dip = fitNarrowWithDip(samples, dipOptions, richest->options, richest->refined, dc,
+                                      obs, dipNote)) {
         if (!context.gyro.note.empty()) dip->verdict.warnings.push_back(context.gyro.note);
         dip->heading.noiseDeg = dip->heading.totalDeg = dip->predictedHeadingErrorDeg;
         dip->rejection = rejection;

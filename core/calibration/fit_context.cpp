@@ -140,7 +140,15 @@ FitContext prepareFit(const std::vector<Eigen::Vector3d>& samples, const FitOpti
   // A very weak prior on the centre (two radii) only keeps planar data finite.
   base.priors.mean.head<3>() = c.sphere.hardIron;
   base.priors.sigma.head<3>().setConstant(2.0 * c.sphere.fieldStrength);
-  c.observability = assessObservability(samples, c.sphere.hardIron);
+  // Observability of the inliers: gross outliers scatter directions and would hide narrow tilt.
+  if (excluded) {
+    std::vector<Eigen::Vector3d> kept;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      if (!(*excluded)[i]) kept.push_back(samples[i]);
+    c.observability = assessObservability(kept, c.sphere.hardIron);
+  } else {
+    c.observability = assessObservability(samples, c.sphere.hardIron);
+  }
   if (c.observability.narrow()) anchorNarrowTilt(samples, c);
   if (options.expectedFieldStrength && *options.expectedFieldStrength > 0) {
     fieldStrengthPrior(*options.expectedFieldStrength, base.priors);

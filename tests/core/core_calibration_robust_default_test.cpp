@@ -104,3 +104,40 @@ TEST(RobustDefault, NoRobustIsHonoured) {
 
 }  // namespace
 }  // namespace magcal
+
+namespace magcal {
+namespace {
+// Narrow tilt with an accelerometer (the joint dip fit): the outliers scatter directions and
+// hid the narrow tilt, so the dip fit did not run (0.553 deg against 0.187 clean, 7/10 PASS);
+// now the inliers decide and the dip fit runs on them. Magnetometer only, narrow tilt with 5 %
+// outliers stays at about 0.55 deg (2.2x clean; docs/calibration-method.md).
+TEST(RobustDefault, NarrowTiltWithAccelerometerFivePercentOutliersNearTheCleanFigure) {
+  double clean = 0, dirty = 0;
+  int passed = 0;
+  for (double outliers : {0.0, 0.05}) {
+    double hs = 0;
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      sim::ScenarioOptions so;
+      so.scenario = sim::Scenario::Tilt30;
+      so.seed = seed;
+      so.outlierFraction = outliers;
+      const auto d = sim::simulate(so);
+      FitOptions fo;
+      fo.accelerometer = d.accelerometer;
+      const FitResult r = fitCalibration(d.mag, fo);
+      const double h = sim::headingErrorRmsDeg(r.calibration, d.model, so.fieldStrength, so.dipDeg);
+      hs += h * h;
+      if (outliers > 0) {
+        passed += r.verdict.pass;
+        EXPECT_TRUE(r.accelerometerAlignment.used) << r.report();
+      }
+    }
+    (outliers > 0 ? dirty : clean) = std::sqrt(hs / 10);
+  }
+  std::printf("tilt30 + accelerometer, 5 %% outliers, no flag: %.4f deg (clean %.4f), %d/10 PASS\n",
+              dirty, clean, passed);
+  EXPECT_LT(dirty, 1.2 * clean);
+  EXPECT_EQ(passed, 10);
+}
+}  // namespace
+}  // namespace magcal
