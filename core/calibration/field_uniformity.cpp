@@ -38,9 +38,10 @@ std::string fmt(double v, int precision) {
 
 }  // namespace
 
-DipConstancy quasiStaticDipConstancy(const Calibration& calibration,
-                                     const std::vector<Eigen::Vector3d>& samples,
-                                     const FitOptions& options, const std::vector<bool>* excluded) {
+DipConstancy dipConstancyWithoutMotion(const Calibration& calibration,
+                                       const std::vector<Eigen::Vector3d>& samples,
+                                       const FitOptions& options,
+                                       const std::vector<bool>* excluded) {
   DipConstancy d;
   const std::size_t n = samples.size();
   if (options.accelerometer.size() != n) return d;
@@ -87,7 +88,7 @@ DipConstancy quasiStaticDipConstancy(const Calibration& calibration,
 
 void judgeFieldUniformity(FitResult& result, const std::vector<Eigen::Vector3d>& samples,
                           const FitOptions& options, const std::vector<bool>* excluded) {
-  const DipConstancy d = quasiStaticDipConstancy(result.calibration, samples, options, excluded);
+  const DipConstancy d = dipConstancyWithoutMotion(result.calibration, samples, options, excluded);
   if (!d.judged || d.spreadDeg <= kDipSpreadFailDeg) return;
   std::string where;
   if (!d.departures.empty())

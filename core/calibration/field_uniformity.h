@@ -10,7 +10,7 @@
 // median): there the accelerometer shows gravity, so the dip's spread is noise, the
 // magnetometer-to-accelerometer lag while turning, and what the field does. The unit is rarely
 // still on such recordings (BROAD 28: 2-38 samples turn slower than 0.5-2 rad/s), so turning
-// samples are kept and the limit allows for the lag (fast rotation, BROAD 06: 8.4 deg).
+// samples are kept and the limit allows for the lag (fast rotation, BROAD 06: 8.6 deg).
 #include <Eigen/Core>
 #include <cstddef>
 #include <vector>
@@ -24,12 +24,12 @@ namespace magcal {
 constexpr double kStillAccelTolerance = 0.03;
 /// Fewer such samples than this (3.5 s at 28.6 Hz) leave the dip spread unjudged.
 constexpr std::size_t kMinStillSamples = 100;
-/// Refuse when the dip spread (1 sigma) on those samples exceeds this. Measured on the inliers
-/// of the chosen fit (field_uniformity_test, core_calibration_broad_trials_test): BROAD clean
-/// slow trials 01 3.8, 02 3.0, 03 4.1, 04 3.6 deg, fast rotation 06 8.4; attached magnets
-/// 32-34 see the table in docs/calibration-method.md; stationary magnet 28: 20.0 deg. Chosen
-/// after seeing 28 and 06 (1.4x above 06, 1.7x below 28), so BROAD does not test it
-/// independently; simulated clean families (no motion acceleration) stay below 2 deg.
+/// Refuse when the dip spread (1 sigma) on those samples exceeds this. Measured on the chosen
+/// fit (core_calibration_broad_trials_test, DISABLED_Uniformity): BROAD clean slow trials 01 3.8,
+/// 02 3.0, 03 4.1, 04 3.5 deg, fast rotation 06 8.6 (lag while turning); attached magnets 32 5.1,
+/// 33 6.7, 34 7.8; stationary magnet 28 16.5 on its inliers. Chosen after seeing 28 and 06 (1.4x
+/// above 06, 1.4x below 28), so BROAD does not test it independently; simulated clean tumble and
+/// tilt30 on held-out seeds (no motion acceleration) stay below 1.6 deg.
 constexpr double kDipSpreadFailDeg = 12.0;
 
 struct DipConstancy {
@@ -43,9 +43,10 @@ struct DipConstancy {
 };
 
 /// `excluded`: samples already rejected as outliers (not judged), or null.
-DipConstancy quasiStaticDipConstancy(const Calibration& calibration,
-                                     const std::vector<Eigen::Vector3d>& samples,
-                                     const FitOptions& options, const std::vector<bool>* excluded);
+DipConstancy dipConstancyWithoutMotion(const Calibration& calibration,
+                                       const std::vector<Eigen::Vector3d>& samples,
+                                       const FitOptions& options,
+                                       const std::vector<bool>* excluded);
 
 /// Adds the refusal to `result.verdict` when the dip spread exceeds kDipSpreadFailDeg.
 void judgeFieldUniformity(FitResult& result, const std::vector<Eigen::Vector3d>& samples,

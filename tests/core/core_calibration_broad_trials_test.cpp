@@ -485,7 +485,7 @@ TEST(BroadTrials, DISABLED_Uniformity) {
     const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
     auto [mag, o] = input(r, movement, true);
     const FitResult fit = fitCalibration(mag, o);
-    const DipConstancy d = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr);
+    const DipConstancy d = dipConstancyWithoutMotion(fit.calibration, mag, o, nullptr);
     std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg,
                 d.judged, fit.verdict.summary.c_str());
     show(f, mag, o, fit);
@@ -499,7 +499,7 @@ TEST(BroadTrials, DISABLED_Uniformity) {
     };
     auto [mag, o] = input(r, segment, true);
     const FitResult fit = fitCalibration(mag, o);
-    const DipConstancy d = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr);
+    const DipConstancy d = dipConstancyWithoutMotion(fit.calibration, mag, o, nullptr);
     std::printf("%s: still %zu spread %.2f judged %d %s\n", f, d.stillSamples, d.spreadDeg,
                 d.judged, fit.verdict.summary.c_str());
     show(f, mag, o, fit);
@@ -524,8 +524,8 @@ TEST(BroadTrials, DISABLED_HeadingChangeShape) {
         s2 += e * e;
       }
       const double k = mag.size();
-      const double dipKeep = quasiStaticDipConstancy(Calibration{}, mag, o, nullptr).spreadDeg;
-      const double dipFit = quasiStaticDipConstancy(fit.calibration, mag, o, nullptr).spreadDeg;
+      const double dipKeep = dipConstancyWithoutMotion(Calibration{}, mag, o, nullptr).spreadDeg;
+      const double dipFit = dipConstancyWithoutMotion(fit.calibration, mag, o, nullptr).spreadDeg;
       std::printf("   dip spread keep %.3f fit %.3f (%+.3f)\n", dipKeep, dipFit, dipFit - dipKeep);
       std::printf(
           "%.2s %s: change rms %.3f mean %+.3f shape %.3f; sigma %.3f; actual %.3f (raw %.3f)\n", f,

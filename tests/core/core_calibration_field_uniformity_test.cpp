@@ -41,7 +41,7 @@ TEST(FieldUniformity, CleanSimulatedFamiliesAreNeverRefused) {
       const auto d = sim::simulate(so);
       const FitOptions o = withImu(d);
       const FitResult r = fitCalibration(d.mag, o);
-      const DipConstancy c = quasiStaticDipConstancy(r.calibration, d.mag, o, nullptr);
+      const DipConstancy c = dipConstancyWithoutMotion(r.calibration, d.mag, o, nullptr);
       worst = std::max(worst, c.spreadDeg);
       EXPECT_TRUE(c.judged);
       EXPECT_FALSE(refusedForUniformity(r)) << r.report();
@@ -100,9 +100,9 @@ TEST(FieldUniformity, WorldFixedDisturbanceRaisesTheDipSpread) {
     const FitOptions o = withImu(d);
     const FitResult r = fitCalibration(d.mag, o);
     const FitResult c = fitCalibration(clean.mag, withImu(clean));
-    const double disturbed = quasiStaticDipConstancy(r.calibration, d.mag, o, nullptr).spreadDeg;
+    const double disturbed = dipConstancyWithoutMotion(r.calibration, d.mag, o, nullptr).spreadDeg;
     const double plain =
-        quasiStaticDipConstancy(c.calibration, clean.mag, withImu(clean), nullptr).spreadDeg;
+        dipConstancyWithoutMotion(c.calibration, clean.mag, withImu(clean), nullptr).spreadDeg;
     std::printf("  seed %u: dip spread %.2f deg (clean %.2f), rejected %.1f %%, %s\n", seed,
                 disturbed, plain, 100 * r.rejection.fraction, r.verdict.summary.c_str());
     EXPECT_GT(disturbed, 2.0 * plain);
