@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -135,6 +136,27 @@ std::pair<std::vector<Eigen::Vector3d>, FitOptions> inliersOf(
   return out;
 }
 
+// The joint dip fit weighs samples itself; robust, it is refitted on the inliers of the
+// anchored choice (plain, so the inner fit rejects nothing more), and the rejection is
+// reported against the full recording. Nothing when nothing (or too much) is rejected.
+std::optional<FitResult> dipFitOnInliers(const std::vector<Eigen::Vector3d>& samples,
+                                         const FitOptions& options, const Calibration& anchored,
+                                         RejectionSummary rejection) {
+  const Rejection rej = rejectedSamples(samples, anchored, options.time);
+  if (rej.count == 0 || rej.fraction > rejection.failAbove) return std::nullopt;
+  auto [inliers, inner] = inliersOf(samples, options, rej.rejected);
+  inner.robust = false;
+  FitResult r = fitCalibration(inliers, inner);
+  rejection.count = rej.count;
+  rejection.fraction = rej.fraction;
+  rejection.ranges = rej.ranges;
+  rejection.rangesInSeconds = options.time.size() == samples.size();
+  r.rejection = rejection;
+  judgeRejection(r);
+  writeSummary(r);
+  return r;
+}
+
 }  // namespace
 
 std::string toString(FitModel model) {
@@ -209,26 +231,10 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
       dipFit = wantsDipFit();  // the inliers may show the narrow tilt the outliers hid
     }
   }
-  // The joint dip fit weighs samples itself; robust, it is refitted on the inliers of the
-  // anchored choice (plain, so the inner fit rejects nothing more), and the rejection is
-  // reported against the full recording.
-  if (dipFit && robust && !candidates[choice.chosen].keep()) {
-    const Rejection rej =
-        rejectedSamples(samples, candidates[choice.chosen].calibration, options.time);
-    if (rej.count > 0 && rej.fraction <= rejection.failAbove) {
-      auto [inliers, inner] = inliersOf(samples, options, rej.rejected);
-      inner.robust = false;
-      FitResult r = fitCalibration(inliers, inner);
-      rejection.count = rej.count;
-      rejection.fraction = rej.fraction;
-      rejection.ranges = rej.ranges;
-      rejection.rangesInSeconds = options.time.size() == samples.size();
-      r.rejection = rejection;
-      judgeRejection(r);
-      writeSummary(r);
-      return r;
-    }
-  }
+  if (dipFit && robust && !candidates[choice.chosen].keep())
+    if (auto r =
+            dipFitOnInliers(samples, options, candidates[choice.chosen].calibration, rejection))
+      return *r;
   const std::size_t chosen = choice.chosen;
   const Candidate& c = candidates[chosen];
 
