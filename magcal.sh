@@ -73,7 +73,8 @@ cmd_fuzz_build() {
 # -O1 -g1 keeps the cold build short; assertions stay on. Reports stop at the first error.
 SANITIZE_TSAN_TESTS=(device_stream_test device_transport_pty_test device_transport_tcp_test
   device_simulator_test device_writeback_test device_stream_backlog_test device_xsens_connect_test
-  cli_stream_e2e_test cli_stream_record_test)
+  device_recorder_full_disk_test core_neural_mlp_test cli_stream_e2e_test cli_stream_record_test
+  cli_writecal_e2e_test)
 
 # The ASan tree is built by clang and holds the libFuzzer targets too (one cold build for both);
 # the TSan tree by gcc.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include "core/simulation/sequenced_draws.h"
 
 namespace magcal::sim {
 namespace {
@@ -109,7 +110,7 @@ SimulatedData simulate(const ScenarioOptions& o) {
     switch (o.scenario) {
       case Scenario::Tumble:
         // A normalised 4-D Gaussian is a uniform rotation (Eigen's UnitRandom uses std::rand).
-        q = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized();
+        q = drawQuaternion([&] { return gauss(rng); }).normalized();
         break;
       case Scenario::Tilt30:
         q = cappedAttitude(rng, o.maxTiltDeg * kRad);
@@ -123,7 +124,7 @@ SimulatedData simulate(const ScenarioOptions& o) {
     for (int k = 0; k < 3; ++k) raw(k) += o.noise * gauss(rng);
     const bool out = uni(rng) < o.outlierFraction;
     if (out) {
-      Eigen::Vector3d dir(gauss(rng), gauss(rng), gauss(rng));
+      const Eigen::Vector3d dir = drawVector3([&] { return gauss(rng); });
       raw += o.outlierSize * (0.5 + uni(rng)) * dir.normalized();
     }
     d.mag.push_back(raw * o.unitsPerMicrotesla);

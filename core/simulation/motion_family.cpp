@@ -8,6 +8,7 @@
 
 #include "core/heading/angles.h"
 #include "core/heading/frames.h"
+#include "core/simulation/sequenced_draws.h"
 
 namespace magcal::sim {
 namespace {
@@ -266,8 +267,7 @@ FamilyScenario simulateFamilyMember(const FamilyMember& m, std::uint64_t seed, d
              forward * (dvdt + gait * d.surgeMps2 * std::sin(stepPhase + 0.7)) +
              right * (v * rate + gait * 0.3 * d.bounceMps2 * std::sin(0.5 * stepPhase) -
                       d.swayM * swing * swing * std::sin(sway + phases[5]));
-    if (m.vehicle)
-      acc[i] += kVehicleVibrationMps2 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+    if (m.vehicle) acc[i] += kVehicleVibrationMps2 * drawVector3([&] { return gauss(rng); });
     if (m.softIron == SoftIronKind::kTemperatureDrift)
       scale[i] = 1.0 + m.driftPerDegC * d.temperatureRiseC * (1.0 - std::exp(-ti / kWarmUpS));
   }

@@ -6,6 +6,7 @@
 
 #include "core/heading/angles.h"
 #include "core/heading/frames.h"
+#include "core/simulation/sequenced_draws.h"
 
 namespace magcal::sim {
 
@@ -46,7 +47,7 @@ HeadingScenario synthesize(const std::vector<double>& t,
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   auto noiseVec = [&](double sigma) -> Eigen::Vector3d {
-    return Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)) * sigma;
+    return drawVector3([&] { return gauss(rng); }) * sigma;
   };
   const double dip = noise.dipDeg * kRadPerDeg;
   const Eigen::Vector3d fieldNed =

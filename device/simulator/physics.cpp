@@ -1,6 +1,7 @@
 #include "device/simulator/physics.h"
 
 #include <cmath>
+#include "core/simulation/sequenced_draws.h"
 
 namespace magcal::sim {
 namespace {
@@ -19,19 +20,20 @@ ErrorModel typicalAhrsErrors(unsigned seed, bool softIronPiece) {
   std::mt19937 rng(seed * 7919u + 17u);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ErrorModel e;
-  e.misalignment = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
+  const auto draw = [&] { return u(rng); };
+  e.misalignment = drawVector3(draw) * 0.01;
   e.alpha = 0.01 * u(rng);
   e.beta = 0.01 * u(rng);
   e.gamma = 0.01 * u(rng);
-  e.scale = Eigen::Vector3d(1 + 0.05 * u(rng), 1 + 0.05 * u(rng), 1 + 0.05 * u(rng));
+  e.scale = Eigen::Vector3d::Ones() + 0.05 * drawVector3(draw);
   Eigen::Matrix3d s = Eigen::Matrix3d::Identity();
   double amount = softIronPiece ? 0.15 : 0.03;
   s(0, 1) = s(1, 0) = amount * u(rng);
   s(0, 2) = s(2, 0) = amount * u(rng);
   s(1, 2) = s(2, 1) = amount * u(rng);
   e.softIron = s;
-  e.hardIronField = Eigen::Vector3d(u(rng), u(rng), u(rng)) * (softIronPiece ? 40.0 : 20.0);
-  e.zeroBias = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2.0;
+  e.hardIronField = drawVector3(draw) * (softIronPiece ? 40.0 : 20.0);
+  e.zeroBias = drawVector3(draw) * 2.0;
   e.noiseSigma = 0.3;
   return e;
 }
@@ -40,7 +42,7 @@ Physics::Physics(const ErrorModel& ahrsErrors, EarthField field, unsigned seed)
     : errors_(ahrsErrors), field_(field), rng_(seed) {}
 
 Eigen::Vector3d Physics::noise(double sigma) {
-  return Eigen::Vector3d(normal_(rng_), normal_(rng_), normal_(rng_)) * sigma;
+  return drawVector3([&] { return normal_(rng_); }) * sigma;
 }
 
 AhrsReading Physics::ahrs(const Pose& pose) {

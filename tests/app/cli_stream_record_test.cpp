@@ -1,6 +1,7 @@
 // `magcal record` of two ports from magcal-sim, killed with SIGKILL mid-run, still leaves a file
 // that `magcal replay` plays back through each port's codec with no gaps in the device counters.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "device_e2e_support.h"
 
@@ -18,7 +19,15 @@ TEST(CliStreamRecord, KilledRecorderLeavesAReplayableSession) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Kill once the file holds well over 100 records per port (both ports together write
+  // tens of KB/s at 200 Hz), not after a fixed time: under a sanitizer or a loaded machine the
+  // recorder can take seconds to connect, and a fixed 1.5 s left the file empty.
+  constexpr off_t kEnoughBytes = 96 * 1024;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  struct stat st {};
+  while (std::chrono::steady_clock::now() < deadline &&
+         (::stat(session.c_str(), &st) != 0 || st.st_size < kEnoughBytes))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ::kill(recorder, SIGKILL);  // no destructor, no final sync
   int status = 0;
   ::waitpid(recorder, &status, 0);
