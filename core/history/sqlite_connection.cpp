@@ -2,6 +2,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -88,7 +89,23 @@ class SqliteConnection final : public SqlConnection {
     if (failureOf(rc) == SqlFailure::Locked)
       reason += " (another process held it for more than " + std::to_string(lockWaitMs_) + " ms)";
     if (failureOf(rc) == SqlFailure::Corrupt) reason += " (not a SQLite database, or damaged)";
+    // SQLite says only "disk I/O error" or "database or disk is full"; the system's reason
+    // (Input/output error, No space left on device, File too large) tells the user which.
+    const int code = rc & 0xff;
+    if (code == SQLITE_IOERR || code == SQLITE_FULL) {
+      const int error = lastSystemError();
+      if (error != 0) reason += std::string(" (") + std::strerror(error) + ")";
+    }
     throw SqlError(failureOf(rc), name_, reason);
+  }
+
+  /// The errno of the database file's last failed read or write (the unix VFS keeps it per
+  /// file; sqlite3_system_errno is only the errno of the moment, often overwritten by the
+  /// rollback that followed).
+  int lastSystemError() {
+    int error = 0;
+    if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_LAST_ERRNO, &error) != SQLITE_OK) error = 0;
+    return error != 0 ? error : sqlite3_system_errno(db_);
   }
 
   void bind(sqlite3_stmt* stmt, int index, const SqlValue& value) {

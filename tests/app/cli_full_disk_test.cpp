@@ -12,83 +12,20 @@
 #include <cstring>
 
 #include <filesystem>
+#include <fstream>
 
 #include "cli_test_support.h"
 #include "device_e2e_support.h"
+#include "full_disk_support.h"
 
 namespace fs = std::filesystem;
+using magcal::test::contains;
+using magcal::test::endsOnARecord;
+using magcal::test::filesIn;
 using magcal::test::freshDir;
+using magcal::test::Limited;
+using magcal::test::runLimited;
 using magcal::test::slurp;
-
-namespace {
-
-struct Limited {
-  int status = -1;
-  std::string err;
-};
-
-/// Runs bin/magcal with `args`, every file it writes limited to `maxFileBytes`.
-Limited runLimited(const std::vector<std::string>& args, rlim_t maxFileBytes, const fs::path& dir,
-                   const char* stdoutPath = nullptr) {
-  const fs::path err = dir / "stderr.txt";
-  pid_t child = ::fork();
-  if (child == 0) {
-    ::signal(SIGXFSZ, SIG_IGN);  // kept across exec: the write fails with EFBIG instead
-    const rlimit limit{maxFileBytes, maxFileBytes};
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int o = ::open(stdoutPath ? stdoutPath : "/dev/null", O_WRONLY);
-    ::dup2(e, 2);
-    ::dup2(o, 1);
-    std::vector<std::string> copy = args;
-    std::string program = e2e::bin("magcal");
-    std::vector<char*> argv{program.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(program.c_str(), argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  Limited r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.err = slurp(err);
-  fs::remove(err);
-  return r;
-}
-
-/// Names of the files in `dir` (to show nothing half-written or temporary was left).
-std::vector<std::string> filesIn(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-/// Walks a recording's records (format: device/recording/recording_format.h): how many there are,
-/// and whether the last one ends exactly at the end of the file (no torn tail).
-bool endsOnARecord(const std::string& path, std::size_t& records) {
-  const std::string bytes = slurp(path);
-  std::size_t pos = bytes.find('\n');
-  pos = bytes.find('\n', pos + 1) + 1;  // magic line, JSON line
-  records = 0;
-  while (pos + 16 <= bytes.size()) {
-    std::uint32_t length = 0;
-    for (int i = 0; i < 4; ++i)
-      length |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[pos + 4 + i]))
-                << (8 * i);
-    if (pos + 16 + length > bytes.size()) return false;
-    pos += 16 + length;
-    ++records;
-  }
-  return pos == bytes.size();
-}
-
-bool contains(const std::string& text, const std::string& what) {
-  return text.find(what) != std::string::npos;
-}
-
-}  // namespace
 
 TEST(CliFullDisk, FileWritersFailCleanlyAndLeaveNothingBehind) {
   const fs::path dir = freshDir("magcal_full_disk");
@@ -105,19 +42,19 @@ TEST(CliFullDisk, FileWritersFailCleanlyAndLeaveNothingBehind) {
 
   auto r = runLimited({"simulate", "--scenario", "tumble", "--samples", "600", "-o",
                        (out / "d.csv").string(), "--truth", (out / "t.json").string()},
-                      small, dir);
+                      small);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, (out / "d.csv").string())) << r.err;
   EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
 
-  r = runLimited({"fit", (dir / "d.csv").string(), "-o", (out / "cal.json").string()}, 1024, dir);
+  r = runLimited({"fit", (dir / "d.csv").string(), "-o", (out / "cal.json").string()}, 1024);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, (out / "cal.json").string())) << r.err;
   EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
 
   r = runLimited({"apply", (dir / "cal.json").string(), (dir / "d.csv").string(), "-o",
                   (out / "applied.csv").string()},
-                 small, dir);
+                 small);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, (out / "applied.csv").string())) << r.err;
   EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
@@ -131,7 +68,7 @@ TEST(CliFullDisk, FileWritersFailCleanlyAndLeaveNothingBehind) {
   fs::create_symlink("/dev/full", full);
   r = runLimited({"simulate", "--scenario", "tumble", "--samples", "600", "-o", full.string(),
                   "--truth", (out / "t.json").string()},
-                 RLIM_INFINITY, dir);
+                 RLIM_INFINITY);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, full.string())) << r.err;
   EXPECT_TRUE(contains(r.err, "No space left on device")) << r.err;
@@ -149,7 +86,7 @@ TEST(CliFullDisk, RecordStopsWithStatus1AndTheRecordingReplaysToItsLastCompleteR
   auto r = runLimited({"record", "--port", sim.info["ahrs"].get<std::string>(), "--protocol",
                        "mahrs", "--port2", sim.info["reference"].get<std::string>(), "--protocol2",
                        "xsens", "--duration", "20", "-o", session},
-                      limit, dir);
+                      limit);
   sim.stop();
   EXPECT_EQ(r.status, 1) << r.err;  // not 134 (abort), and long before --duration
   EXPECT_TRUE(contains(r.err, session)) << r.err;
@@ -186,13 +123,13 @@ TEST(CliFullDisk, StreamAndReplayOutputsFailCleanly) {
     const std::string port = sim.info["ahrs"].get<std::string>();
     auto r = runLimited({"stream", "--protocol", "mahrs", "--port", port, "--duration", "20",
                          "--output", (out / "s.csv").string()},
-                        8192, dir);
+                        8192);
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, (out / "s.csv").string())) << r.err;
     EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
     // Standard output on a full device: ENOSPC, named as such.
     r = runLimited({"stream", "--protocol", "mahrs", "--port", port, "--duration", "20"},
-                   RLIM_INFINITY, dir, "/dev/full");
+                   RLIM_INFINITY, "/dev/full");
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "standard output")) << r.err;
     EXPECT_TRUE(contains(r.err, "No space left on device")) << r.err;
@@ -200,7 +137,7 @@ TEST(CliFullDisk, StreamAndReplayOutputsFailCleanly) {
     fs::create_symlink("/dev/full", full);
     r = runLimited({"stream", "--protocol", "mahrs", "--port", port, "--duration", "20", "--output",
                     full.string()},
-                   RLIM_INFINITY, dir);
+                   RLIM_INFINITY);
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "No space left on device")) << r.err;
     EXPECT_TRUE(fs::is_symlink(full)) << "the device link was replaced";
@@ -211,8 +148,7 @@ TEST(CliFullDisk, StreamAndReplayOutputsFailCleanly) {
               0);
   }
   auto r = runLimited(
-      {"replay", (dir / "s.rec").string(), "--fast", "--output", (out / "r.csv").string()}, 8192,
-      dir);
+      {"replay", (dir / "s.rec").string(), "--fast", "--output", (out / "r.csv").string()}, 8192);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, (out / "r.csv").string())) << r.err;
   EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
@@ -238,7 +174,7 @@ TEST(CliFullDisk, RecordOnAFullTmpfsStopsWithNoSpaceLeft) {
     r = runLimited({"record", "--port", sim.info["ahrs"].get<std::string>(), "--protocol", "mahrs",
                     "--port2", sim.info["reference"].get<std::string>(), "--protocol2", "xsens",
                     "--duration", "20", "-o", session},
-                   RLIM_INFINITY, dir);
+                   RLIM_INFINITY);
   sim.stop();
   std::size_t records = 0;
   const bool whole = endsOnARecord(session, records);
@@ -254,5 +190,149 @@ TEST(CliFullDisk, RecordOnAFullTmpfsStopsWithNoSpaceLeft) {
   EXPECT_GT(records, 20u);
   EXPECT_EQ(replay, 0) << log;
   EXPECT_TRUE(contains(log, "counter gaps 0")) << log;
+  fs::remove_all(dir);
+}
+
+namespace {
+
+/// A 9-axis input for `magcal attitude` (level, still, a constant field): 400 rows, ~25 kB out.
+std::string writeAttitudeInput(const fs::path& dir) {
+  const fs::path path = dir / "imu.csv";
+  std::ofstream f(path);
+  f << "t,mag_x,mag_y,mag_z,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n";
+  for (int i = 0; i < 400; ++i) f << i * 0.01 << ",20,0,40,0,0,-9.8,0,0,0\n";
+  return path.string();
+}
+
+/// Every previous file in `dir` still holds its own name as content (a failed write replaced none).
+void expectPreviousFilesKept(const fs::path& dir, const std::vector<std::string>& names) {
+  EXPECT_EQ(filesIn(dir), names) << "a temporary or new file was left behind";
+  for (const auto& name : names) EXPECT_EQ(slurp(dir / name), "previous " + name);
+}
+
+}  // namespace
+
+TEST(CliFullDisk, ExportAttitudeAndReportKeepThePreviousFile) {
+  const fs::path dir = freshDir("magcal_full_disk_export");
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  ASSERT_EQ(
+      e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600 --seed 5 --truth " +
+               (dir / "t.json").string() + " -o " + (dir / "d.csv").string()),
+      0);
+  ASSERT_EQ(e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
+                     (dir / "cal.json").string()),
+            0);
+  const rlim_t limit = 16;  // below every output (the smallest, the EEPROM image, is 68 bytes)
+  std::vector<std::string> previous;
+  auto expectFailure = [&](const std::vector<std::string>& args, const std::string& name) {
+    std::ofstream(out / name) << "previous " << name;
+    previous.push_back(name);
+    std::sort(previous.begin(), previous.end());
+    const Limited r = runLimited(args, limit);
+    EXPECT_EQ(r.status, 1) << name << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, (out / name).string())) << r.err;
+    EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
+    expectPreviousFilesKept(out, previous);
+  };
+  for (const char* format : {"ardupilot", "px4", "motioncal-eeprom", "c-header", "matlab"}) {
+    const std::string name = std::string("cal.") + format;
+    expectFailure(
+        {"export", (dir / "cal.json").string(), "--format", format, "-o", (out / name).string()},
+        name);
+  }
+  const std::string imu = writeAttitudeInput(dir);
+  expectFailure({"attitude", imu, "-o", (out / "attitude.csv").string()}, "attitude.csv");
+
+  fs::remove_all(dir);
+}
+
+// `magcal report` exists where the GUI libraries were built (MAGCAL_BUILD_GUI).
+TEST(CliFullDisk, ReportKeepsThePreviousFile) {
+  const fs::path dir = freshDir("magcal_full_disk_report");
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  ASSERT_EQ(
+      e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600 --seed 5 --truth " +
+               (dir / "t.json").string() + " -o " + (dir / "d.csv").string()),
+      0);
+  ASSERT_EQ(e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
+                     (dir / "cal.json").string()),
+            0);
+  const Limited probe = runLimited(
+      {"report", (dir / "cal.json").string(), "-o", (dir / "probe.pdf").string()}, RLIM_INFINITY);
+  if (probe.status != 0) {
+    fs::remove_all(dir);
+    GTEST_SKIP() << "report not built here (no GUI libraries): " << probe.err;
+  }
+  ASSERT_GT(fs::file_size(dir / "probe.pdf"), 4096u);
+  std::vector<std::string> previous;
+  for (const char* name : {"r.html", "r.pdf"}) {
+    std::ofstream(out / name) << "previous " << name;
+    previous.insert(std::upper_bound(previous.begin(), previous.end(), name), name);
+    const rlim_t limit = 1024;  // the write starts and fails part way (both are > 4 kB)
+    const Limited r =
+        runLimited({"report", (dir / "cal.json").string(), "-o", (out / name).string()}, limit);
+    EXPECT_EQ(r.status, 1) << name << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, (out / name).string())) << r.err;
+    EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
+    expectPreviousFilesKept(out, previous);
+  }
+  fs::remove_all(dir);
+}
+
+namespace {
+
+/// The records of a history database as `magcal history list --json` shows them (-1: it failed).
+long historyCount(const std::string& db) {
+  std::string out;
+  if (e2e::run(e2e::bin("magcal") + " history --db " + db + " list --json", &out) != 0) return -1;
+  const auto json = nlohmann::json::parse(out.substr(out.find('[')), nullptr, false);
+  return json.is_array() ? static_cast<long>(json.size()) : -1;
+}
+
+}  // namespace
+
+// SQLite (rollback journal, the default DELETE mode) on a full disk: the journal keeps the pages
+// the commit would change, the commit's write fails, SQLite plays the journal back. The database
+// must open afterwards with every earlier record, and the message name it and the reason.
+TEST(CliFullDisk, HistoryFitAndRollbackFailCleanlyAndKeepEarlierRecords) {
+  const fs::path dir = freshDir("magcal_full_disk_history");
+  const std::string db = (dir / "hist.db").string();
+  ASSERT_EQ(
+      e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600 --seed 6 --truth " +
+               (dir / "t.json").string() + " -o " + (dir / "d.csv").string()),
+      0);
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
+                       (dir / "cal.json").string() + " --history " + db +
+                       " --device-serial SN-FD --device-model M"),
+              0);
+  ASSERT_EQ(historyCount(db), 2);
+  const auto size = static_cast<rlim_t>(fs::file_size(db));  // the database may not grow
+  Limited r = runLimited({"fit", (dir / "d.csv").string(), "-o", (dir / "cal2.json").string(),
+                          "--history", db, "--device-serial", "SN-FD"},
+                         size);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, db)) << r.err;
+  EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
+  EXPECT_TRUE(contains(r.err, "is not in the history")) << r.err;
+  EXPECT_EQ(historyCount(db), 2);
+  EXPECT_EQ(fs::file_size(db), size);
+
+  std::string flash = (dir / "flash.json").string();
+  {
+    e2e::Sim sim({"--ahrs", "mahrs", "--reference", "none", "--flash", flash});
+    ASSERT_TRUE(sim.info.is_object());
+    r = runLimited({"history", "--db", db, "rollback", "1", "--port",
+                    sim.info.at("ahrs").get<std::string>(), "--protocol", "mahrs"},
+                   size);
+  }
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, db)) << r.err;
+  EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
+  EXPECT_TRUE(contains(r.err, "the device was written and verified")) << r.err;
+  EXPECT_EQ(historyCount(db), 2);
+  EXPECT_FALSE(fs::exists(db + "-journal")) << "SQLite left a hot journal";
   fs::remove_all(dir);
 }

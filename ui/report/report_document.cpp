@@ -1,7 +1,6 @@
 #include "ui/report/report_document.h"
 
 #include <QBuffer>
-#include <QFile>
 #include <QFont>
 #include <QPainter>
 #include <QPdfWriter>
@@ -233,8 +232,8 @@ class PdfFlow {
   std::vector<ChartPlacement> placements_;
 };
 
-std::unique_ptr<QPdfWriter> makeWriter(const QString& path, const QString& title) {
-  auto writer = std::make_unique<QPdfWriter>(path);
+std::unique_ptr<QPdfWriter> makeWriter(QIODevice* device, const QString& title) {
+  auto writer = std::make_unique<QPdfWriter>(device);
   writer->setResolution(kPdfDpi);
   writer->setPageSize(QPageSize(QPageSize::A4));
   writer->setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
@@ -305,21 +304,28 @@ Block chartsBlock(std::vector<Chart> charts) {
 }
 
 PdfLayout writePdf(const Document& d, const QString& path) {
+  // Rendered in memory, then written by io::writeFileAtomically: QPdfWriter does not report a
+  // failed write (a full disk would leave a truncated PDF under the name), the atomic writer does
+  // (path and reason) and leaves the previous file untouched.
   // Pass 1 measures (page count for "n / N"), pass 2 paints with the same breaks.
-  const QString temp = path + QStringLiteral(".part");
   int pages = 0;
   {
-    auto measureDevice = makeWriter(temp, d.title);
+    QBuffer scratch;
+    scratch.open(QIODevice::WriteOnly);
+    auto measureDevice = makeWriter(&scratch, d.title);
     PdfFlow measure(measureDevice.get(), nullptr, d.footer, 0);
     for (const auto& b : d.blocks) measure.add(b);
     pages = measure.pages();
   }
   PdfLayout layout;
+  QByteArray bytes;
   {
-    auto writer = makeWriter(temp, d.title);
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    auto writer = makeWriter(&buffer, d.title);
     QPainter painter;
     if (!painter.begin(writer.get()))
-      throw std::runtime_error(path.toStdString() + ": cannot write the PDF report");
+      throw std::runtime_error(path.toStdString() + ": cannot render the PDF report");
     painter.setRenderHint(QPainter::Antialiasing);
     PdfFlow flow(writer.get(), &painter, d.footer, pages);
     for (const auto& b : d.blocks) flow.add(b);
@@ -328,11 +334,7 @@ PdfLayout writePdf(const Document& d, const QString& path) {
     layout.pages = flow.pages();
     layout.charts = flow.placements();
   }
-  QFile::remove(path);
-  if (!QFile::rename(temp, path)) {
-    QFile::remove(temp);
-    throw std::runtime_error(path.toStdString() + ": cannot write the PDF report");
-  }
+  io::writeFileAtomically(path.toStdString(), std::string(bytes.constData(), bytes.size()));
   return layout;
 }
 

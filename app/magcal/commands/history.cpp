@@ -212,7 +212,14 @@ int runRollback(HistoryStore& store, const Arguments& args) {
   rollback.writeBackTrace.clear();
   for (const auto& step : result.steps)
     rollback.writeBackTrace += (rollback.writeBackTrace.empty() ? "" : "\n") + step;
-  rollback.id = withHistoryErrors([&] { return store.add(rollback); });
+  try {
+    rollback.id = withHistoryErrors([&] { return store.add(rollback); });
+  } catch (const std::exception&) {
+    std::cerr << "magcal history: "
+              << (result.ok() ? "the device was written and verified" : "the write-back failed")
+              << ", but the rollback is not in the history:\n";
+    throw;
+  }
 
   if (args.flag("--json")) {
     std::cout << history::toJson(rollback, false).dump(2) << "\n";
