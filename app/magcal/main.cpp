@@ -1,4 +1,8 @@
 // magcal: command-line front end of MagCal Workstation. Dispatches to the registered sub-commands.
+#include <unistd.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
@@ -9,12 +13,30 @@
 namespace {
 
 void printHelp() {
-  std::cout << "magcal " MAGCAL_VERSION " - magnetometer calibration and heading correction\n\n"
+  std::cout << "magcal " MAGCAL_VERSION
+               " - magnetometer calibration and heading correction\n\n"
                "usage: magcal COMMAND [options]\n\ncommands:\n";
   for (const auto& [name, command] : magcal::cli::commandRegistry())
     std::cout << "  " << name << std::string(name.size() < 12 ? 12 - name.size() : 1, ' ')
               << command.summary << "\n";
   std::cout << "\n'magcal help COMMAND' shows a command's options.\n";
+}
+
+/// A command's report on standard output is a writer too (`magcal history list --json >
+/// FILE`): on a full disk or an I/O error it must fail with the reason, not exit 0 with a
+/// truncated file. std::cout is synchronised with stdio, so both end in stdout.
+int finishStandardOutput(const std::string& command, int status) {
+  std::cout.flush();
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  int error = errno;
+  if (flushed && !std::ferror(stdout) && std::cout) return status;
+  // The failing write was an earlier buffer flush, whose errno is gone: one more byte (a
+  // newline, harmless on an output already cut short) meets the same full or failing device.
+  if (error == 0 && ::write(STDOUT_FILENO, "\n", 1) < 0) error = errno;
+  std::cerr << "magcal " << command << ": standard output: cannot write: "
+            << (error != 0 ? std::strerror(error) : "write error") << "\n";
+  return magcal::cli::kFailure;
 }
 
 }  // namespace
@@ -45,7 +67,8 @@ int main(int argc, char** argv) {
     return kUsage;
   }
   try {
-    return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+    const int status = it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+    return finishStandardOutput(args[0], status);
   } catch (const UsageError& e) {
     std::cerr << "magcal " << args[0] << ": " << e.what() << "\n\n" << it->second.usage << "\n";
     return kUsage;

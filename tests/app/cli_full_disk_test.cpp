@@ -334,5 +334,15 @@ TEST(CliFullDisk, HistoryFitAndRollbackFailCleanlyAndKeepEarlierRecords) {
   EXPECT_TRUE(contains(r.err, "the device was written and verified")) << r.err;
   EXPECT_EQ(historyCount(db), 2);
   EXPECT_FALSE(fs::exists(db + "-journal")) << "SQLite left a hot journal";
+
+  // A report on standard output (`history list --json > FILE`, `fit --json`) on a full device.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"history", "--db", db, "list", "--json"},
+        std::vector<std::string>{"fit", (dir / "d.csv").string(), "-o",
+                                 (dir / "cal3.json").string(), "--json"}}) {
+    r = runLimited(args, RLIM_INFINITY, "/dev/full");
+    EXPECT_EQ(r.status, 1) << args[0] << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, "standard output: cannot write: No space left on device")) << r.err;
+  }
   fs::remove_all(dir);
 }
