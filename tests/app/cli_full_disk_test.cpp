@@ -346,3 +346,65 @@ TEST(CliFullDisk, HistoryFitAndRollbackFailCleanlyAndKeepEarlierRecords) {
   }
   fs::remove_all(dir);
 }
+
+namespace {
+
+/// Fills the file system holding `dir` to the last block (a filler file written until ENOSPC).
+void fillUp(const fs::path& dir) {
+  const int fd = ::open((dir / "filler").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const std::string block(4096, 'x');
+  while (::write(fd, block.data(), block.size()) > 0) {
+  }
+  ::close(fd);
+}
+
+}  // namespace
+
+// Real ENOSPC on a small tmpfs (needs the right to mount, skipped elsewhere; RLIMIT_FSIZE above
+// covers the same writers): the history database on a full file system keeps its records, an
+// export onto it leaves the previous file.
+TEST(CliFullDisk, HistoryAndExportOnAFullTmpfs) {
+  const fs::path dir = freshDir("magcal_full_tmpfs_history");
+  const fs::path small = dir / "small";
+  fs::create_directories(small);
+  if (::mount("tmpfs", small.c_str(), "tmpfs", 0, "size=256k") != 0) {
+    const std::string why = std::strerror(errno);
+    fs::remove_all(dir);
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << why;
+  }
+  const std::string db = (small / "hist.db").string();
+  const std::string fitArgs = " fit " + (dir / "d.csv").string() + " -o " +
+                              (dir / "cal.json").string() + " --history " + db;
+  const int simulated =
+      e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600" + " --truth " +
+               (dir / "t.json").string() + " -o " + (dir / "d.csv").string());
+  const int first = e2e::run(e2e::bin("magcal") + fitArgs);
+  std::ofstream(small / "cal.px4") << "previous cal.px4";
+  fillUp(small);
+  const Limited fit = runLimited(
+      {"fit", (dir / "d.csv").string(), "-o", (dir / "cal2.json").string(), "--history", db},
+      RLIM_INFINITY);
+  const long count = historyCount(db);
+  const Limited exported = runLimited({"export", (dir / "cal.json").string(), "--format", "px4",
+                                       "-o", (small / "cal.px4").string()},
+                                      RLIM_INFINITY);
+  const std::string previous = slurp(small / "cal.px4");
+  fs::remove(small / "filler");
+  const int after = e2e::run(e2e::bin("magcal") + fitArgs);  // room again: records normally
+  const long countAfter = historyCount(db);
+  const auto left = filesIn(small);
+  ::umount(small.c_str());
+  fs::remove_all(dir);
+  ASSERT_EQ(simulated, 0);
+  ASSERT_EQ(first, 0);
+  EXPECT_EQ(fit.status, 1) << fit.err;
+  EXPECT_TRUE(contains(fit.err, db)) << fit.err;
+  EXPECT_TRUE(contains(fit.err, "database or disk is full")) << fit.err;
+  EXPECT_EQ(count, 1);
+  EXPECT_EQ(exported.status, 1) << exported.err;
+  EXPECT_TRUE(contains(exported.err, "No space left on device")) << exported.err;
+  EXPECT_EQ(previous, "previous cal.px4");
+  EXPECT_EQ(after, 0);
+  EXPECT_EQ(countAfter, 2);
+  EXPECT_EQ(left, (std::vector<std::string>{"cal.px4", "hist.db"}));
+}
