@@ -166,10 +166,10 @@ cmd_test() {
   # Every test, GUI ones included, runs under a virtual X server with Mesa's software OpenGL.
   xvfb-run -a -s "-screen 0 1600x1000x24 +extension GLX" \
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j 2 --timeout 900
-  # The full sanitizer trees (./magcal.sh sanitize) are not yet part of the default run: their
-  # first complete run (about 25 min of cold build on 2 cores, estimated) has not been seen to pass.
-  # MAGCAL_TEST_SANITIZE=1 adds them; the fuzzers above already run under ASan + UBSan.
-  if [ "${MAGCAL_TEST_SANITIZE:-0}" != 0 ]; then cmd_sanitize; fi
+  # The sanitizer trees (ASan + UBSan over every core/device/app test, TSan over the threaded
+  # ones) are part of every run, CI included. MAGCAL_TEST_SANITIZE=0 leaves them out of a quick
+  # local run; `./magcal.sh sanitize` runs them alone.
+  if [ "${MAGCAL_TEST_SANITIZE:-1}" != 0 ]; then cmd_sanitize; fi
 }
 
 cmd_demo() {
