@@ -133,7 +133,23 @@ void DevicePanel::setChoice(const DeviceChoice& c) {
 }
 
 void DevicePanel::setStatus(const LinkStatus& s) {
+  // The session reports a new sample count at every 33 ms poll. Each widget change repaints the
+  // window, which with the OpenGL 3-D view in it is composed through OpenGL (15-55 ms under
+  // Xvfb + llvmpipe, see live_dashboard.cpp): so the state widgets (rich text, SVG icon) are
+  // touched only when the state changes, and a count label only when its text does.
+  if (!stateShown_ || s.state != state_ || s.detail != shownDetail_) showState(s);
+  const bool idle = s.state == LinkState::Disconnected || s.state == LinkState::Lost;
+  const QString rate =
+      idle ? QStringLiteral("-") : tr("%1 Hz, %2 samples").arg(s.rateHz, 0, 'f', 1).arg(s.samples);
+  if (rate_->text() != rate) rate_->setText(rate);
+  const QString errors = tr("%1 checksum, %2 lost frames").arg(s.checksumErrors).arg(s.lostFrames);
+  if (errors_->text() != errors) errors_->setText(errors);
+}
+
+void DevicePanel::showState(const LinkStatus& s) {
   state_ = s.state;
+  shownDetail_ = s.detail;
+  stateShown_ = true;
   const bool idle = s.state == LinkState::Disconnected || s.state == LinkState::Lost;
   connect_->setText(idle ? tr("Connect") : tr("Disconnect"));
   connect_->setIcon(QIcon(idle ? QStringLiteral(":/icons/connect.svg")
@@ -151,9 +167,6 @@ void DevicePanel::setStatus(const LinkStatus& s) {
     text += QStringLiteral("<br><small>%1</small>").arg(s.detail.toHtmlEscaped());
   state_label_->setText(text);
   state_label_->setWordWrap(true);
-  rate_->setText(idle ? QStringLiteral("-")
-                      : tr("%1 Hz, %2 samples").arg(s.rateHz, 0, 'f', 1).arg(s.samples));
-  errors_->setText(tr("%1 checksum, %2 lost frames").arg(s.checksumErrors).arg(s.lostFrames));
 }
 
 }  // namespace magcal::ui

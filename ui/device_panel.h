@@ -50,6 +50,8 @@ class DevicePanel : public QGroupBox {
   void disconnectRequested();
 
  private:
+  void showState(const LinkStatus& status);
+
   QComboBox* protocol_;
   QComboBox* port_;
   QComboBox* baud_;
@@ -58,6 +60,8 @@ class DevicePanel : public QGroupBox {
   QLabel* rate_;
   QLabel* errors_;
   LinkState state_ = LinkState::Disconnected;
+  QString shownDetail_;
+  bool stateShown_ = false;  // the state widgets show state_ / shownDetail_
 };
 
 }  // namespace magcal::ui

@@ -14,6 +14,11 @@ namespace magcal::ui {
 
 namespace {
 std::size_t index(DeviceRole role) { return role == DeviceRole::Ahrs ? 0 : 1; }
+// A new sample count alone is reported at most this often (a state or error change at once):
+// each report repaints the device panel, and a repaint of the window that holds the OpenGL 3-D
+// view is composed through OpenGL (15-55 ms under Xvfb + llvmpipe, live_dashboard.cpp). Four a
+// second reads as a running count.
+constexpr qint64 kCountReportMs = 250;
 }  // namespace
 
 DeviceSession::DeviceSession(QObject* parent) : QObject(parent) {
@@ -218,9 +223,13 @@ void DeviceSession::poll() {
     if (!samples.empty()) emit samplesArrived(role, samples);
     LinkStatus s = link->status();
     auto& old = status_[index(role)];
-    if (s.state != old.state || s.samples != old.samples ||
-        s.checksumErrors != old.checksumErrors) {
-      old = s;
+    auto& reported = countReported_[index(role)];
+    const bool changed = s.state != old.state || s.checksumErrors != old.checksumErrors ||
+                         s.lostFrames != old.lostFrames || s.detail != old.detail;
+    const bool counted = s.samples != old.samples;
+    old = s;
+    if (changed || (counted && (!reported.isValid() || reported.elapsed() >= kCountReportMs))) {
+      reported.start();
       emit statusChanged(role, s);
     }
   }

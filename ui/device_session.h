@@ -3,6 +3,7 @@
 // thread with a sample queue. A 30 Hz timer on the GUI thread takes what is new and emits it, so
 // the GUI never blocks on a port. A link that dies keeps what it delivered and reports Lost.
 // "Simulated devices" share one in-process rig (simulated_rig.h) whose AHRS has a flash file.
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -89,6 +90,7 @@ class DeviceSession : public QObject {
   sim::Scenario scenario_ = sim::Scenario::Tumble;
   QString flashPath_;
   QTimer timer_;
+  std::array<QElapsedTimer, 2> countReported_;  // since statusChanged last carried a new count
 };
 
 }  // namespace magcal::ui

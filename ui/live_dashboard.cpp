@@ -42,6 +42,15 @@ constexpr double kChartSpacing = 1.0 / 20.0;  // s
 // one full turntable sweep (12 steps of 5 s). Qt Charts draws each scatter point as its own
 // graphics item, so the bound is also what that tab costs to redraw.
 constexpr int kErrorScatterPoints = 5000;
+// One frame clock for the 3-D view and the charts: kLiveFrameMs apart each, the charts half a
+// period after the view, so no event-loop pass does both. Measured in ui_live_soak_test
+// (Xvfb + llvmpipe, 2 shared cores, docs/workstation.md "One-hour live run"): refreshing the two
+// visible charts costs ~4.4 ms of GUI-thread CPU, a 3-D render ~5.5 ms, each waiting 2-4 times as
+// long again for a core, llvmpipe's threads and the X server; the view's own 30 fps plus five
+// charts' unsynchronised 20 Hz timers had stacked several of those into one pass. 10 frames a
+// second still shows a 100 Hz stream moving smoothly enough to read |B|, dip and heading;
+// dragging the 3-D view renders through VTK's interactor at its own rate.
+constexpr int kLiveFrameMs = 100;
 }  // namespace
 
 LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairTolerance) {
@@ -65,6 +74,7 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
     c->setWindow(kChartWindow);
     c->setMinSpacing(kChartSpacing);
   }
+  setExpectedField(expected_);  // the WMM lines, once there is data to span
   heading_->setFixedY(0, 360);
   errorVsHeading_->setFixedX(0, 360);
   errorVsHeading_->setMaxPoints(kErrorScatterPoints);
@@ -160,6 +170,18 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
   connect(timer, &QTimer::timeout, this, &LiveDashboard::refreshStatistics);
   connect(timer, &QTimer::timeout, this, &LiveDashboard::refreshRecordStatus);
   timer->start();
+  view_->setExternalFrameClock(true);
+  for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->setAutoRefresh(false);
+  auto* frame = new QTimer(this);
+  frame->setInterval(kLiveFrameMs / 2);
+  connect(frame, &QTimer::timeout, this, [this, chartsTurn = false]() mutable {
+    chartsTurn = !chartsTurn;
+    if (chartsTurn)
+      for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->refresh();
+    else
+      view_->renderPending();
+  });
+  frame->start();
   setCalibration(calibration_, tr("none (identity)"));
   view_->setCalibration(std::nullopt);  // nothing fitted yet: no ellipsoid to draw
   refreshStatistics();
@@ -179,7 +201,11 @@ void LiveDashboard::setCalibration(const Calibration& calibration, const QString
                                  .arg(calibration.fieldStrength, 0, 'f', 2));
 }
 
-void LiveDashboard::setExpectedField(const ExpectedField& field) { expected_ = field; }
+void LiveDashboard::setExpectedField(const ExpectedField& field) {
+  expected_ = field;
+  field_->setLevel(fieldExpected_, expected_.totalUt);
+  dip_->setLevel(dipExpected_, expected_.dipDeg);
+}
 
 void LiveDashboard::clear() {
   view_->clear();
@@ -209,14 +235,8 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
       view_->setCurrent(*s.mag);
     }
     if (++decimate_ % 2) continue;
-    if (auto f = fieldMagnitude(s, calibration_)) {
-      field_->append(fieldSeries_, t, *f);
-      field_->append(fieldExpected_, t, expected_.totalUt);
-    }
-    if (auto d = dipDeg(s, calibration_)) {
-      dip_->append(dipSeries_, t, *d);
-      dip_->append(dipExpected_, t, expected_.dipDeg);
-    }
+    if (auto f = fieldMagnitude(s, calibration_)) field_->append(fieldSeries_, t, *f);
+    if (auto d = dipDeg(s, calibration_)) dip_->append(dipSeries_, t, *d);
     std::optional<double> h = magneticHeading(s, calibration_);
     if (h) h = heading::wrap360(*h + expected_.declinationDeg);
     if (!h) h = reportedHeading(s);

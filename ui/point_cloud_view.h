@@ -46,6 +46,12 @@ class PointCloudView : public QWidget {
   [[nodiscard]] QImage renderImage();
   /// Seconds per frame of the last `frames` synchronous renders (benchmarks the >= 30 fps goal).
   [[nodiscard]] double measureRenderSeconds(int frames);
+  /// With `external` on, changes only mark the view for rendering and the owner renders it with
+  /// renderPending() on its own frame clock (the live dashboard, so the 3-D view and the charts
+  /// land in one window repaint); off (the default), the view renders itself at up to ~30 fps.
+  void setExternalFrameClock(bool external);
+  /// Hands pending samples to the scene and renders if anything changed and the view is shown.
+  void renderPending();
 
  private:
   void flush();

@@ -1,7 +1,16 @@
 // Qt side of PointCloudView: hosts the VTK scene (point_cloud_view_scene.h) in a
-// QVTKOpenGLNativeWidget and coalesces updates into at most one render per 33 ms frame,
-// rendering at once after an idle frame.
+// QVTKOpenGLStereoWidget and coalesces updates into at most one render per 33 ms frame,
+// rendering at once after an idle frame (or on its owner's frame clock).
+//
+// QVTKOpenGLStereoWidget, not QVTKOpenGLNativeWidget: the native widget is a QOpenGLWidget, and
+// a QOpenGLWidget makes Qt compose its whole top-level window through OpenGL at every repaint of
+// any widget in it. In the live dashboard (charts at 10-20 Hz, counters) each such composition
+// took 15-90 ms of wall time under Xvfb + llvmpipe with 2-5 ms of CPU, the rest waiting; with the
+// stereo widget the scene renders into its own native child window (a QOpenGLWindow) and the
+// rest of the window repaints as plain raster (ui_live_soak_test: those events fell from ~20 a
+// second over 15 ms to none, RSS -24 MiB).
 #include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -30,7 +39,7 @@ void prepareOpenGlFormat() {
 }
 
 struct PointCloudView::Internals {
-  QVTKOpenGLNativeWidget* widget = nullptr;
+  QVTKOpenGLStereoWidget* widget = nullptr;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   PointCloudScene scene;
   vtkNew<vtkAxesActor> triad;
@@ -38,6 +47,7 @@ struct PointCloudView::Internals {
   std::vector<Eigen::Vector3d> pending;  // raw samples not yet handed to the scene
   QString unit = QStringLiteral("uT");
   bool dirty = false;
+  bool externalClock = false;          // the owner calls renderPending(); no timer of our own
   QTimer timer;                        // single shot: the next render, at most one per kFrameMs
   QElapsedTimer lastRender;            // invalid until the first frame
   static constexpr int kFrameMs = 33;  // at most ~30 renders per second
@@ -47,7 +57,7 @@ struct PointCloudView::Internals {
   // when the frame period since the last render is over, so bursts still coalesce.
   void scheduleRender() {
     dirty = true;
-    if (timer.isActive()) return;
+    if (externalClock || timer.isActive()) return;
     const qint64 since = lastRender.isValid() ? lastRender.elapsed() : kFrameMs;
     timer.start(static_cast<int>(std::max<qint64>(0, kFrameMs - since)));
   }
@@ -57,7 +67,7 @@ PointCloudView::PointCloudView(QWidget* parent)
     : QWidget(parent), d_(std::make_unique<Internals>()) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  d_->widget = new QVTKOpenGLNativeWidget(this);
+  d_->widget = new QVTKOpenGLStereoWidget(this);
   d_->widget->setRenderWindow(d_->window);
   layout->addWidget(d_->widget);
   d_->scene.attach(d_->window);
@@ -136,6 +146,13 @@ std::size_t PointCloudView::pointCount() const {
 
 std::size_t PointCloudView::drawnPointCount() const { return d_->scene.drawnPointCount(); }
 
+void PointCloudView::setExternalFrameClock(bool external) {
+  d_->externalClock = external;
+  if (external) d_->timer.stop();
+}
+
+void PointCloudView::renderPending() { flush(); }
+
 void PointCloudView::flush() {
   if (!d_->pending.empty()) {
     d_->scene.appendRaw(d_->pending.data(), d_->pending.size());
@@ -143,7 +160,7 @@ void PointCloudView::flush() {
   }
   if (!d_->dirty) return;
   if (!isVisible()) {  // hidden (another page or tab): look again later, render once shown
-    if (!d_->timer.isActive()) d_->timer.start(100);
+    if (!d_->externalClock && !d_->timer.isActive()) d_->timer.start(100);
     return;
   }
   d_->dirty = false;

@@ -52,10 +52,19 @@ TimeChart::TimeChart(const QString& title, const QString& xTitle, const QString&
   // point of a replaced series (and a stroked hit-test shape for lines) even when hidden, which
   // for the dashboard's five charts took ~40 % of a core at 100 Hz + 1 kHz (perf, soak test).
   // A hidden chart catches up when it is shown.
-  connect(timer_, &QTimer::timeout, this, [this] {
-    if (isVisible()) flush();
-  });
+  connect(timer_, &QTimer::timeout, this, &TimeChart::refresh);
   timer_->start();
+}
+
+void TimeChart::setAutoRefresh(bool on) {
+  if (on)
+    timer_->start();
+  else
+    timer_->stop();
+}
+
+void TimeChart::refresh() {
+  if (isVisible()) flush();
 }
 
 void TimeChart::setTitles(const QString& title, const QString& xTitle, const QString& yTitle) {
@@ -111,6 +120,11 @@ void TimeChart::setPoints(int series, const QVector<QPointF>& points) {
   flush();
 }
 
+void TimeChart::setLevel(int series, double y) {
+  series_[series].level = y;
+  series_[series].dirty = true;
+}
+
 void TimeChart::clearAll() {
   for (auto& s : series_) {
     s.points.clear();
@@ -140,6 +154,7 @@ void TimeChart::flush() {
   bool any = false;
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for (auto& s : series_) {
+    if (s.level) continue;
     if (s.dirty) {
       s.xy->replace(s.points);
       s.dirty = false;
@@ -150,6 +165,19 @@ void TimeChart::flush() {
       xmax = std::max(xmax, p.x());
       ymin = std::min(ymin, p.y());
       ymax = std::max(ymax, p.y());
+    }
+  }
+  for (auto& s : series_) {  // a level spans the others' x range (the window, once it scrolls)
+    if (!s.level || !(any || s.dirty)) continue;
+    const bool shown = xmin <= xmax;
+    const double from = window_ > 0.0 && shown ? std::max(xmin, xmax - window_) : xmin;
+    s.points = shown ? QVector<QPointF>{{from, *s.level}, {xmax, *s.level}} : QVector<QPointF>{};
+    s.xy->replace(s.points);
+    s.dirty = false;
+    any = true;
+    if (shown) {
+      ymin = std::min(ymin, *s.level);
+      ymax = std::max(ymax, *s.level);
     }
   }
   if (!any || !(xmin <= xmax)) return;

@@ -6,6 +6,7 @@
 #include <QString>
 #include <QVector>
 #include <QWidget>
+#include <optional>
 
 class QTimer;
 namespace QtCharts {
@@ -27,6 +28,10 @@ class TimeChart : public QWidget {
   int addSeries(const QString& name, bool scatter = false);
   void append(int series, double x, double y);
   void setPoints(int series, const QVector<QPointF>& points);
+  /// Makes `series` a horizontal line at `y` across the x range the other series cover (an
+  /// expected value): two points, where appending one per sample would cost as much to draw as
+  /// the measured series.
+  void setLevel(int series, double y);
   void clearAll();
   /// Rolling window on x (seconds); 0 shows everything.
   void setWindow(double width) { window_ = width; }
@@ -39,6 +44,12 @@ class TimeChart : public QWidget {
   void setFixedX(double minimum, double maximum);
   void setFixedY(double minimum, double maximum);
   void setTitles(const QString& title, const QString& xTitle, const QString& yTitle);
+  /// Off: the chart no longer refreshes on its own 20 Hz timer and its owner calls refresh() on
+  /// a frame clock it shares with other views (the live dashboard).
+  void setAutoRefresh(bool on);
+  /// Hands buffered points to the series when the chart is on screen (a hidden one catches up
+  /// when shown).
+  void refresh();
   [[nodiscard]] int pointCount(int series) const;
   [[nodiscard]] QtCharts::QChart* chart() const { return chart_; }
 
@@ -51,6 +62,7 @@ class TimeChart : public QWidget {
     QtCharts::QXYSeries* xy = nullptr;  // line or scatter
     QVector<QPointF> points;
     bool dirty = false;
+    std::optional<double> level;  // setLevel(): points are derived in flush()
   };
   QtCharts::QChart* chart_;
   QtCharts::QChartView* view_;
