@@ -344,7 +344,8 @@ void LiveDashboard::recordingFailed(const QString& message) {
   connect(box, &QMessageBox::buttonClicked, this, [this, elsewhere](QAbstractButton* b) {
     if (b == elsewhere) recordClicked();
   });
-  box->open();
+  box->setModal(false);  // open() would make it window-modal: the window would take no input
+  box->show();
 }
 
 void LiveDashboard::refreshRecordStatus() {

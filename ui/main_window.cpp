@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -250,13 +251,26 @@ void MainWindow::saveSessionFile() {
     suggestion = QStringLiteral("magcal-session-") +
                  QDate::currentDate().toString(QStringLiteral("yyyyMMdd")) +
                  QStringLiteral(".json");
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save session"), suggestion,
-                                                    tr("MagCal sessions (*.json)"));
-  if (path.isEmpty()) return;
-  try {
-    saveSession(path);
-  } catch (const std::exception& e) {
-    QMessageBox::critical(this, tr("Cannot save the session"), QString::fromStdString(e.what()));
+  // A failed save (full disk, no permission) leaves the target as it was and the session in
+  // memory, and offers another file until one works or the user gives up.
+  for (;;) {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save session"), suggestion,
+                                                      tr("MagCal sessions (*.json)"));
+    if (path.isEmpty()) return;
+    try {
+      saveSession(path);
+      return;
+    } catch (const std::exception& e) {
+      QMessageBox box(QMessageBox::Critical, tr("Cannot save the session"),
+                      tr("The session is still in memory; %1 was not changed.\n\n%2")
+                          .arg(path, QString::fromStdString(e.what())),
+                      QMessageBox::Cancel, this);
+      QAbstractButton* elsewhere =
+          box.addButton(tr("Save to another file..."), QMessageBox::AcceptRole);
+      box.exec();
+      if (box.clickedButton() != elsewhere) return;
+      suggestion = path;
+    }
   }
 }
 
