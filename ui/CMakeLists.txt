@@ -5,10 +5,9 @@ file(GLOB MAGCAL_UI_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
   ${CMAKE_CURRENT_SOURCE_DIR}/wizard/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wizard/*.h
   ${CMAKE_CURRENT_SOURCE_DIR}/live/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/live/*.h)
-# The report library (ui/report/, Qt Gui + Svg only) owns the Qt-free session reader, so the magcal
-# CLI can render reports without the widgets or VTK.
+# The report library (ui/report/, Qt Gui + Svg only), so the magcal CLI can render reports without
+# the widgets or VTK.
 add_subdirectory(report)
-list(REMOVE_ITEM MAGCAL_UI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/session_file.cpp)
 add_library(magcal_ui STATIC ${MAGCAL_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/ui/icons.qrc)
 set_target_properties(magcal_ui PROPERTIES AUTOMOC ON AUTORCC ON AUTOUIC ON)
 target_include_directories(magcal_ui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,14 +1,9 @@
 #pragma once
-// The field the world magnetic model expects at the site: what the dashboard, the wizard, the
-// session file and the report compare the calibrated |B| and dip against. Qt-free, so the report
-// library (and the magcal CLI) can read sessions without the widgets.
+// The expected field at the site (core/io/expected_field.h), under the ui namespace.
+#include "core/io/expected_field.h"
 
 namespace magcal::ui {
 
-struct ExpectedField {
-  double totalUt = 50.0;      ///< |B| from WMM at the site
-  double dipDeg = 60.0;       ///< inclination
-  double declinationDeg = 0;  ///< added to magnetic heading to compare with a true-north reference
-};
+using io::ExpectedField;
 
 }  // namespace magcal::ui

@@ -7,9 +7,13 @@
 
 #include "core/history/history_store.h"
 
+namespace magcal::io {
+struct SessionFile;
+}
+
 namespace magcal::ui {
 
-struct SessionFile;
+using io::SessionFile;
 struct WizardState;
 
 /// The history database: the "history/database" preference (a SQLite file path or a PostgreSQL

@@ -32,5 +32,7 @@ magcal_add_fuzz_test(fuzz_calibration_json CRASHES ${core}/crashes/calibration_j
   SEEDS ${core}/seeds/calibration_json)
 magcal_add_fuzz_test(fuzz_heading_model CRASHES ${core}/crashes/heading_model
   SEEDS ${core}/seeds/heading_model)
+magcal_add_fuzz_test(fuzz_session_json CRASHES ${core}/crashes/session_json
+  SEEDS ${core}/seeds/session_json)
 magcal_add_fuzz_test(fuzz_recording CRASHES ${PROJECT_SOURCE_DIR}/device/fuzz/crashes/recording
   SEEDS ${PROJECT_SOURCE_DIR}/device/fuzz/seeds/recording)

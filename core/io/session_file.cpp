@@ -1,4 +1,4 @@
-#include "ui/session_file.h"
+#include "core/io/session_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/io/atomic_write.h"
 #include "core/io/json_text.h"
 
-namespace magcal::ui {
+namespace magcal::io {
 
 using nlohmann::json;
 
@@ -251,4 +251,4 @@ SessionFile readSessionFile(const std::string& path) {
   return sessionFromJson(io::parseJsonText(buffer.str(), path), path);
 }
 
-}  // namespace magcal::ui
+}  // namespace magcal::io
