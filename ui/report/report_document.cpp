@@ -233,8 +233,8 @@ class PdfFlow {
   std::vector<ChartPlacement> placements_;
 };
 
-std::unique_ptr<QPdfWriter> makeWriter(const QString& path, const QString& title) {
-  auto writer = std::make_unique<QPdfWriter>(path);
+std::unique_ptr<QPdfWriter> makeWriter(QIODevice* device, const QString& title) {
+  auto writer = std::make_unique<QPdfWriter>(device);
   writer->setResolution(kPdfDpi);
   writer->setPageSize(QPageSize(QPageSize::A4));
   writer->setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
@@ -305,18 +305,24 @@ Block chartsBlock(std::vector<Chart> charts) {
 }
 
 PdfLayout writePdf(const Document& d, const QString& path) {
-  // Pass 1 measures (page count for "n / N"), pass 2 paints with the same breaks.
-  const QString temp = path + QStringLiteral(".part");
+  // Pass 1 measures (page count for "n / N"), pass 2 paints with the same breaks. Both paint into
+  // memory: QPdfWriter ignores failed writes to a file (a full disk left a truncated PDF under
+  // the final name, exit 0), so the bytes go to disk through writeFileAtomically, which reports
+  // the file and the reason and leaves nothing behind.
+  QByteArray measured, bytes;
+  QBuffer measureBuffer(&measured), buffer(&bytes);
+  measureBuffer.open(QIODevice::WriteOnly);
+  buffer.open(QIODevice::WriteOnly);
   int pages = 0;
   {
-    auto measureDevice = makeWriter(temp, d.title);
+    auto measureDevice = makeWriter(&measureBuffer, d.title);
     PdfFlow measure(measureDevice.get(), nullptr, d.footer, 0);
     for (const auto& b : d.blocks) measure.add(b);
     pages = measure.pages();
   }
   PdfLayout layout;
   {
-    auto writer = makeWriter(temp, d.title);
+    auto writer = makeWriter(&buffer, d.title);
     QPainter painter;
     if (!painter.begin(writer.get()))
       throw std::runtime_error(path.toStdString() + ": cannot write the PDF report");
@@ -328,11 +334,7 @@ PdfLayout writePdf(const Document& d, const QString& path) {
     layout.pages = flow.pages();
     layout.charts = flow.placements();
   }
-  QFile::remove(path);
-  if (!QFile::rename(temp, path)) {
-    QFile::remove(temp);
-    throw std::runtime_error(path.toStdString() + ": cannot write the PDF report");
-  }
+  io::writeFileAtomically(path.toStdString(), std::string(bytes.constData(), bytes.size()));
   return layout;
 }
 
