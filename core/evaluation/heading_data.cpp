@@ -62,10 +62,14 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
   std::vector<heading::Tilt> tilt;
   std::vector<double> ahrsRate;
   d.converged.assign(n, true);
-  if (haveGyro && (o.tiltFilter || o.tiltSource == TiltSource::kComplementary)) {
+  if (haveGyro && (o.tiltFilter || o.tiltSource != TiltSource::kEkf)) {
     const heading::TiltTrack track =
         o.tiltFilter ? o.tiltFilter(rec.t, rec.gyr, rec.acc)
-                     : heading::complementaryTilt(rec.t, rec.gyr, rec.acc, o.complementary);
+        : o.tiltSource == TiltSource::kCombined
+            ? heading::combinedTilt(rec.t, rec.gyr, rec.acc, o.combined)
+        : o.tiltSource == TiltSource::kRobust
+            ? heading::robustTilt(rec.t, rec.gyr, rec.acc, o.robust)
+            : heading::complementaryTilt(rec.t, rec.gyr, rec.acc, o.complementary);
     if (track.tilt.size() != n || track.verticalRateRadS.size() != n || track.converged.size() != n)
       throw std::logic_error("tilt filter returned a track of the wrong length");
     tilt = track.tilt;

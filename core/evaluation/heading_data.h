@@ -7,8 +7,9 @@
 // offset between the streams from their heading rates, and resample the reference heading onto the
 // AHRS timestamps.
 //
-// The default tilt source is the complementary filter (gyro and accelerometer only, no forward
-// speed assumed), so the defaults hold for any motion; the EKF presets remain as options.
+// The default tilt source averages the complementary filter and the robust attitude filter's 6D
+// part (gyro and accelerometer only, no forward speed assumed), so the defaults hold for any
+// motion; the EKF presets remain as options.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "core/calibration/calibration.h"
 #include "core/heading/attitude_ekf.h"
 #include "core/heading/complementary_tilt.h"
+#include "core/heading/robust_attitude_tilt.h"
 #include "core/heading/time_alignment.h"
 #include "core/neural/heading_model.h"
 
@@ -34,15 +36,24 @@ struct HeadingRecording {
 };
 
 enum class TiltSource {
-  kComplementary,  ///< complementaryTilt: any motion, no assumed speed (default)
-  kEkf,            ///< the EKF's tilt with `ekf` (presets: --motion walk / handheld)
+  /// combinedTilt: the complementary and the robust filter's down averaged (default; any
+  /// motion, no assumed speed; robust_attitude_tilt.h says how the weight was chosen)
+  kCombined,
+  kComplementary,  ///< complementaryTilt alone
+  /// robustTilt: the robust attitude filter's 6D part alone, offline. Not the default: on the
+  /// family (seeds 1-3, 300 s each) its tilt RMS is 0.14-1.67 deg against the complementary
+  /// filter's 0.12-0.61, worse on every member but turning on the spot.
+  kRobust,
+  kEkf,  ///< the EKF's tilt with `ekf` (presets: --motion walk / handheld)
 };
 
 struct HeadingDataOptions {
   /// Recordings are processed whole, so the filters run as smoothers.
   HeadingDataOptions() : ekf(heading::EkfOptions::walking()) { ekf.smooth = true; }
-  TiltSource tiltSource = TiltSource::kComplementary;
-  heading::ComplementaryTiltOptions complementary;
+  TiltSource tiltSource = TiltSource::kCombined;
+  heading::CombinedTiltOptions combined;            ///< kCombined
+  heading::RobustTiltOptions robust;                ///< kRobust
+  heading::ComplementaryTiltOptions complementary;  ///< kComplementary
   /// When set, replaces tiltSource (another filter behind the same interface).
   heading::TiltFilterFn tiltFilter;
   heading::EkfOptions ekf;  ///< for TiltSource::kEkf

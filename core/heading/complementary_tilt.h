@@ -39,12 +39,15 @@ using TiltFilterFn =
 
 struct ComplementaryTiltOptions {
   /// s: accelerometer correction time constant. Attenuates step accelerations (>= 1.3 Hz) by
-  /// 1 / (2 pi f tau) >= 24 per pass; longer would let a gyro bias error grow before it is learned.
-  double timeConstantS = 3.0;
+  /// 1 / (2 pi f tau) >= 40 per pass. Chosen with turnRateRadS and refineTimeConstantS on family
+  /// seeds 1-3 only (9 members x 300 s, tilt RMS against the truth, lowest mean over members;
+  /// grid 2/3/5/8 s x 0.03/0.05/0.1/0.2 rad/s x refine 0/5/10/15/20 s): 5 s, 0.1 rad/s, 10 s gave
+  /// 0.231 deg (the earlier 3 s, 0.05 rad/s, chosen on seed 12, 0.250); 8 s was worse (0.29-0.35,
+  /// a gyro bias error grows before it is learned).
+  double timeConstantS = 5.0;
   /// rad/s of smoothed vertical rate where the accelerometer weight has halved (w =
-  /// 1/(1+(r/r0)^2)): 3 deg/s. At 2 m/s that rate carries 0.1 m/s^2 centripetal acceleration (0.6
-  /// deg of tilt).
-  double turnRateRadS = 0.05;
+  /// 1/(1+(r/r0)^2)): 5.7 deg/s (see timeConstantS for the choice).
+  double turnRateRadS = 0.1;
   /// s: the turn rate is the net heading change over this window (centred offline, trailing in
   /// real time), so a hand's yaw swing, which comes back, does not gate the accelerometer at the
   /// swing's rhythm (that rectifies the swing's acceleration into a tilt error).
@@ -53,13 +56,16 @@ struct ComplementaryTiltOptions {
   /// 2.5 m/s^2 (family's range), so the band is wider than that.
   double accRejectionMps2 = 4.0;
   double gravity = 9.81;
-  double settleS = 15.0;  ///< s of data a pass needs before its output is trusted (5 tau)
-  bool smooth = true;     ///< offline forward-backward (recordings); false: real time
+  /// s of data a pass needs before its output is trusted: 3 tau for the proportional part. The
+  /// bias (integral) part settles with 2 tau = 10 s and is nearly done after 40 s; offline the
+  /// backward settling pass gives every sample that much.
+  double settleS = 15.0;
+  bool smooth = true;  ///< offline forward-backward (recordings); false: real time
   /// Offline only, s (0 = off): a second forward-backward stage with the first stage's mean gyro
   /// bias held fixed and this longer time constant, which rejects slower accelerations (a hand
-  /// swinging at 0.3 Hz, a walker starting and stopping). 10 s: on the family (seed 12) the
-  /// heading error due to tilt fell from 0.18-0.51 to 0.17-0.37 deg RMS on walkers and 1.46 to
-  /// 1.06 on the vehicle; 20 s and 40 s were worse again (gyro noise and bias error integrate).
+  /// swinging at 0.3 Hz, a walker starting and stopping). 10 s: chosen on family seeds 1-3 with
+  /// timeConstantS (0 s: 0.28 deg mean tilt RMS, 10 s: 0.23, 20 s: 0.27; longer integrates gyro
+  /// noise and bias error).
   double refineTimeConstantS = 10.0;
 };
 

@@ -43,7 +43,9 @@ TEST(ComplementaryTilt, LearnsTheGyroBiasAtRestAndFlagsItsSettlingTime) {
   const Eigen::Vector3d bias(0.01, -0.008, 0.005);
   std::vector<double> t;
   std::vector<Eigen::Vector3d> gyr, acc;
-  for (int i = 0; i < 3000; ++i) {
+  // 100 s: the critically damped PI loop's double pole has time constant 2 tau = 10 s, so a bias
+  // error decays as (1 + t/10 s) exp(-t/10 s), 5e-4 of its start by the end.
+  for (int i = 0; i < 5000; ++i) {
     t.push_back(i * dt);
     gyr.push_back(bias);
     acc.push_back(q.toRotationMatrix().transpose() * Eigen::Vector3d(0, 0, -9.81));

@@ -29,7 +29,8 @@ HeadingInput loadHeadingInput(const Arguments& args) {
     throw UsageError("option --reference-frame: expected enu, ned or nwu");
   }
   evaluation::HeadingDataOptions options;
-  // Tilt source. "any" (default): the complementary tilt filter, no motion assumed. The EKF
+  // Tilt source. "any" (default): the complementary and robust filters combined, no motion
+  // assumed (evaluation::TiltSource::kCombined). The EKF
   // presets remain as options: a walker at the paper's 5 km/h, or a unit turned in place.
   const std::string motion = args.value("--motion", "any");
   if (motion == "walk" || motion == "handheld") {

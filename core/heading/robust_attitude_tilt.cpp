@@ -1,0 +1,68 @@
+#include "core/heading/robust_attitude_tilt.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/heading/robust_attitude_filter.h"
+
+namespace magcal::heading {
+
+TiltTrack robustTilt(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                     const std::vector<Eigen::Vector3d>& acc, const RobustTiltOptions& options) {
+  const std::size_t n = t.size();
+  if (gyr.size() != n || acc.size() != n)
+    throw std::invalid_argument("robustTilt: t, gyr and acc differ in length");
+  std::vector<ImuSample> samples(n);
+  for (std::size_t i = 0; i < n; ++i) samples[i] = {t[i], gyr[i], acc[i], std::nullopt};
+  const std::vector<AttitudeEstimate> est = options.offline
+                                                ? estimateAttitudeOffline(samples, options.filter)
+                                                : estimateAttitude(samples, options.filter);
+  TiltTrack out;
+  out.tilt.resize(n);
+  out.verticalRateRadS.resize(n);
+  out.converged.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d downInBody = est[i].bodyToNed.conjugate() * Eigen::Vector3d::UnitZ();
+    out.tilt[i] = est[i].tilt();
+    out.verticalRateRadS[i] = (gyr[i] - est[i].gyroBias).dot(downInBody);
+    out.converged[i] = options.offline
+                           ? est[i].tiltConverged
+                           : est[i].tiltConverged && t[i] - t.front() >= options.realTimeSettleS;
+  }
+  return out;
+}
+
+namespace {
+// Unit vector of down in body FRD for a tilt (what an accelerometer at rest reads, negated and
+// normalised).
+Eigen::Vector3d downOf(const Tilt& tilt) {
+  const double sr = std::sin(tilt.rollRad), cr = std::cos(tilt.rollRad);
+  const double sp = std::sin(tilt.pitchRad), cp = std::cos(tilt.pitchRad);
+  return {-sp, sr * cp, cr * cp};
+}
+}  // namespace
+
+TiltTrack combinedTilt(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                       const std::vector<Eigen::Vector3d>& acc,
+                       const CombinedTiltOptions& options) {
+  TiltTrack out = complementaryTilt(t, gyr, acc, options.complementary);
+  const double w = options.robustWeight;
+  if (w <= 0) return out;
+  const TiltTrack robust = robustTilt(t, gyr, acc, options.robust);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Eigen::Vector3d down =
+        ((1 - w) * downOf(out.tilt[i]) + w * downOf(robust.tilt[i])).normalized();
+    out.tilt[i] = tiltFromAccelerometer(-down);
+    out.converged[i] = out.converged[i] && robust.converged[i];
+  }
+  return out;
+}
+
+TiltFilterFn robustTiltFilter(const RobustTiltOptions& options) {
+  return [options](const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                   const std::vector<Eigen::Vector3d>& acc) {
+    return robustTilt(t, gyr, acc, options);
+  };
+}
+
+}  // namespace magcal::heading
