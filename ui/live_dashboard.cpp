@@ -165,8 +165,15 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
   refreshStatistics();
 }
 
+void LiveDashboard::setHeadingCorrection(std::optional<neural::HeadingModel> model) {
+  liveHeading_.setCorrection(std::move(model));
+}
+
 void LiveDashboard::setCalibration(const Calibration& calibration, const QString& source) {
   calibration_ = calibration;
+  liveHeading_.setCalibration(calibration);
+  liveHeading_.setCorrection(
+      std::nullopt);  // a correction belongs to the calibration it was trained on
   view_->setUnit(QString::fromStdString(calibration.unit));
   view_->setCalibration(calibration);
   const auto& b = calibration.hardIron;
@@ -179,7 +186,10 @@ void LiveDashboard::setCalibration(const Calibration& calibration, const QString
                                  .arg(calibration.fieldStrength, 0, 'f', 2));
 }
 
-void LiveDashboard::setExpectedField(const ExpectedField& field) { expected_ = field; }
+void LiveDashboard::setExpectedField(const ExpectedField& field) {
+  expected_ = field;
+  liveHeading_.setDeclination(field.declinationDeg);
+}
 
 void LiveDashboard::clear() {
   view_->clear();
@@ -188,6 +198,7 @@ void LiveDashboard::clear() {
   t0_ = -1.0;
   ahrsCount_ = pairedCount_ = refCount_ = decimate_ = 0;
   pairing_.clear();
+  liveHeading_.reset();
 }
 
 void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& samples) {
@@ -208,6 +219,11 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
       view_->appendRaw(*s.mag);
       view_->setCurrent(*s.mag);
     }
+    // Every sample goes through the tilt filter; the charts take every 2nd.
+    std::optional<double> h;
+    if (s.mag && s.acc)
+      if (auto live = liveHeading_.update(s.hostTime, *s.mag, *s.acc, s.gyr))
+        h = live->correctedDeg;
     if (++decimate_ % 2) continue;
     if (auto f = fieldMagnitude(s, calibration_)) {
       field_->append(fieldSeries_, t, *f);
@@ -217,8 +233,6 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
       dip_->append(dipSeries_, t, *d);
       dip_->append(dipExpected_, t, expected_.dipDeg);
     }
-    std::optional<double> h = magneticHeading(s, calibration_);
-    if (h) h = heading::wrap360(*h + expected_.declinationDeg);
     if (!h) h = reportedHeading(s);
     if (!h) continue;
     heading_->append(headAhrs_, t, *h);

@@ -8,6 +8,7 @@
 
 #include "core/calibration/calibration.h"
 #include "core/common/sample.h"
+#include "core/evaluation/live_heading.h"
 #include "ui/device_panel.h"
 #include "ui/expected_field.h"
 #include "ui/heading_pairing.h"
@@ -33,6 +34,9 @@ class LiveDashboard : public QWidget {
 
   void setCalibration(const Calibration& calibration, const QString& source);
   [[nodiscard]] const Calibration& calibration() const { return calibration_; }
+  /// The trained heading correction (the wizard's network); nullopt shows the magnetic heading.
+  /// setCalibration removes it (it was trained on the calibration before).
+  void setHeadingCorrection(std::optional<neural::HeadingModel> model);
   void setExpectedField(const ExpectedField& field);
   [[nodiscard]] const ExpectedField& expectedField() const { return expected_; }
   void clear();
@@ -89,6 +93,8 @@ class LiveDashboard : public QWidget {
   ExpectedField expected_;
   LiveStatistics stats_;
   HeadingPairing pairing_;
+  /// The AHRS heading: the same steps as `magcal evaluate` and the wizard (core LiveHeading).
+  evaluation::LiveHeading liveHeading_;
   double t0_ = -1.0;
   std::size_t ahrsCount_ = 0, pairedCount_ = 0, refCount_ = 0, decimate_ = 0;
 };

@@ -159,6 +159,10 @@ void MainWindow::openWizard() {
   connect(wizard, &QWizard::finished, this, [this, wizard](int) {
     if (wizard->state().fit)
       dashboard_->setCalibration(wizard->state().fit->calibration, tr("from the wizard"));
+    // The dashboard corrects the heading as the wizard validated it (network only).
+    const auto& st = wizard->state();
+    if (st.models && st.chosenMethod == QStringLiteral("network"))
+      dashboard_->setHeadingCorrection(st.models->network);
     if (!wizard->state().raw.empty()) current_ = sessionFromWizard(wizard->state());
   });
   wizard_ = wizard;

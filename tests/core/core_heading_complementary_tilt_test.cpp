@@ -80,7 +80,7 @@ TEST(ComplementaryTilt, HoldsOnEveryFamilyMemberWhereTheAccelerometerDoesNot) {
     const TiltError r = tiltError(s, raw, track.converged);
     std::printf("%-18s tilt error rms %.3f max %.3f deg (accelerometer alone %.2f / %.2f)\n",
                 m.name.c_str(), e.rmsDeg, e.maxDeg, r.rmsDeg, r.maxDeg);
-    // Hand-held: 0.11-0.29 deg RMS measured; the vehicle's sustained acceleration leaves more.
+    // Seed 42, measured: 0.07-0.22 deg RMS hand-held, 0.60 the vehicle (sustained acceleration).
     EXPECT_LT(e.rmsDeg, m.vehicle ? 0.7 : 0.35) << m.name;
     EXPECT_LT(e.rmsDeg, 0.2 * r.rmsDeg) << m.name;
   }

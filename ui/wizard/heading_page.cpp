@@ -109,6 +109,7 @@ void HeadingDataPage::initializePage() {
   headings_->setFixedX(0, s_.settings.headingSeconds);
   startTime_ = -1;
   recording_ = true;
+  preview_ = evaluation::LiveHeading({}, s_.expected.declinationDeg);
   startStop_->setText(tr("Stop recording"));
   progress_->setRange(0, static_cast<int>(s_.settings.headingSeconds));
   progress_->setFormat(tr("%v of %m s"));
@@ -153,8 +154,10 @@ void HeadingDataPage::onSamples(DeviceRole role, const std::vector<Sample>& samp
       rec.mag.push_back(*s.mag);
       rec.acc.push_back(*s.acc);
       if (s.gyr) rec.gyr.push_back(*s.gyr);
-      if (rec.t.size() % 5 == 0)
-        if (auto h = magneticHeading(s, cal)) headings_->append(0, t, *h);
+      // The preview goes through the same steps as the dashboard and `magcal evaluate`.
+      preview_.setCalibration(cal);
+      const auto h = preview_.update(t, *s.mag, *s.acc, s.gyr);
+      if (h && rec.t.size() % 5 == 0) headings_->append(0, t, h->magneticDeg);
     }
   }
 }

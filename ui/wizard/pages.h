@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/calibration/sample_acceptance.h"
+#include "core/evaluation/live_heading.h"
 #include "ui/wizard/wizard_state.h"
 
 class QCheckBox;
@@ -147,6 +148,7 @@ class HeadingDataPage : public QWizardPage {
   QTimer* timer_;
   QFutureWatcher<void> watcher_;
   std::shared_ptr<evaluation::HeadingData> pending_;
+  evaluation::LiveHeading preview_;  ///< the heading chart while recording
   std::shared_ptr<QString> error_;
 };
 
