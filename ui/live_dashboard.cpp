@@ -1,5 +1,7 @@
 #include "ui/live_dashboard.h"
 
+#include <cmath>
+
 #include <QAbstractButton>
 #include <QComboBox>
 #include <QDateTime>
@@ -222,7 +224,8 @@ void LiveDashboard::addSamples(DeviceRole role, const std::vector<Sample>& sampl
     // Every sample goes through the tilt filter; the charts take every 2nd.
     std::optional<double> h;
     if (s.mag && s.acc)
-      if (auto live = liveHeading_.update(s.hostTime, *s.mag, *s.acc, s.gyr))
+      if (auto live = liveHeading_.update(std::isfinite(s.deviceTime) ? s.deviceTime : s.hostTime,
+                                          *s.mag, *s.acc, s.gyr))
         h = live->correctedDeg;
     if (++decimate_ % 2) continue;
     if (auto f = fieldMagnitude(s, calibration_)) {

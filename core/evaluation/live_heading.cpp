@@ -8,6 +8,7 @@ namespace magcal::evaluation {
 
 namespace {
 constexpr double kAccWindowS = 1.0;  ///< no gyro: as prepareHeadingData's one-second average
+constexpr double kClockResetS = 1.0;
 }  // namespace
 
 LiveHeading::LiveHeading(Calibration calibration, double declinationDeg, double periodS,
@@ -64,8 +65,12 @@ std::optional<LiveHeadingSample> LiveHeading::update(double t, const Eigen::Vect
                                                      const Eigen::Vector3d& acc,
                                                      const std::optional<Eigen::Vector3d>& gyr) {
   if (!std::isfinite(t) || !mag.allFinite() || !acc.allFinite() || acc.squaredNorm() == 0 ||
-      (gyr && !gyr->allFinite()) || (lastT_ && t <= *lastT_))
+      (gyr && !gyr->allFinite()))
     return std::nullopt;
+  // A clock that jumps back by more than kClockResetS was restarted (a device reconnected): a new
+  // stream. Smaller steps back are reordered or repeated samples, skipped.
+  if (lastT_ && t < *lastT_ - kClockResetS) reset();
+  if (lastT_ && t <= *lastT_) return std::nullopt;
   lastT_ = t;
   if (!t0_) t0_ = t;
   LiveHeadingSample out;

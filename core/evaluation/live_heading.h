@@ -49,7 +49,10 @@ class LiveHeading {
 
   /// One AHRS sample (t in s, ascending; vectors body FRD; gyro rad/s over the interval ending
   /// at t). Empty for a sample that cannot give a heading (not finite, zero, time going back)
-  /// and for the samples with a gyro held until the period is known (periodS = 0).
+  /// and for the samples with a gyro held until the period is known (periodS = 0). Use the
+  /// device's clock when there is one: host arrival times bunch up (a fast replay delivers a
+  /// whole recording at once) and the gyro is integrated over these steps. A clock that jumps
+  /// back by more than 1 s starts a new stream.
   std::optional<LiveHeadingSample> update(double t, const Eigen::Vector3d& mag,
                                           const Eigen::Vector3d& acc,
                                           const std::optional<Eigen::Vector3d>& gyr);

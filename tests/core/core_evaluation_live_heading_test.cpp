@@ -106,4 +106,6 @@ TEST(LiveHeading, BadSamplesGiveNoHeadingAndNoGyroUsesTheAccelerometer) {
   EXPECT_FALSE(live.update(0.01, mag, acc, std::nullopt));  // time did not advance
   live.setDeclination(5.0);
   EXPECT_NEAR(live.update(0.02, mag, acc, std::nullopt)->magneticDeg, 5.0, 1e-9);
+  // A device clock restarted (2 s back) is a new stream, not a repeated sample.
+  EXPECT_TRUE(live.update(-2.0, mag, acc, std::nullopt));
 }
