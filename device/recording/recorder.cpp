@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -102,7 +103,10 @@ void Recorder::enqueue(Record::Kind kind, std::uint8_t port, double hostTime,
     return;
   }
   if (origin_ < 0) origin_ = hostTime;
-  const double t = hostTime - origin_;
+  // Each port's reader stamps its chunks when it reads them, and two ports' records can reach
+  // this queue out of that order: a chunk read just before the first recorded one (another port)
+  // would get a negative time, which the reader refuses. It is recorded at the origin instead.
+  const double t = std::max(0.0, hostTime - origin_);
   std::uint64_t bits;
   std::memcpy(&bits, &t, sizeof bits);
   head[0] = static_cast<std::uint8_t>(kind);

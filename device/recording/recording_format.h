@@ -17,6 +17,9 @@ constexpr std::size_t kRecordHeaderSize = 16;
 constexpr std::uint32_t kMaxRecordLength = 1u << 24;
 /// Latest host time a record may carry (one year of recording, in seconds).
 constexpr double kMaxRecordHostTime = 365.0 * 24 * 3600;
+// How far before the origin a record of an older recorder may be stamped and still play (at the
+// origin): two ports' readers stamp independently; 1 s is far beyond the ~1 ms seen.
+constexpr double kMaxEarlyRecordS = 1.0;
 
 struct RecordedPort {
   std::string name;      ///< port as given, e.g. /dev/pts/5

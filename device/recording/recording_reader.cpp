@@ -55,6 +55,9 @@ std::optional<Record> RecordingReader::next() {
   std::uint64_t bits = 0;
   for (int i = 0; i < 8; ++i) bits |= std::uint64_t(head[8 + i]) << (8 * i);
   std::memcpy(&r.hostTime, &bits, sizeof bits);
+  // Recorders before the origin clamp (recorder.cpp) could stamp a record of a second port up to
+  // a few ms before the origin: such a record plays at the origin.
+  if (r.hostTime < 0 && r.hostTime >= -kMaxEarlyRecordS) r.hostTime = 0;
   // Replay waits until hostTime / speed: a NaN, negative or absurd time would be undefined
   // behaviour when converted to a clock duration, or a wait of centuries.
   if (!(r.hostTime >= 0 && r.hostTime <= kMaxRecordHostTime))
