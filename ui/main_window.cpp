@@ -18,6 +18,7 @@
 #include "core/io/calibration_file.h"
 #include "ui/application_setup.h"
 #include "ui/device_session.h"
+#include "ui/export_dialog.h"
 #include "ui/history_recording.h"
 #include "ui/history_view.h"
 #include "ui/live_dashboard.h"
@@ -112,6 +113,12 @@ void MainWindow::buildMenus() {
                   QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   file->addAction(tr("Save c&alibration..."), this, &MainWindow::saveCalibrationFile,
                   QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  exportAction_ =
+      file->addAction(tr("&Export calibration..."), this, &MainWindow::exportCalibrationFile,
+                      QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportAction_->setEnabled(false);
+  exportAction_->setStatusTip(
+      tr("Write the calibration for ArduPilot, PX4, a MotionCal board, C or MATLAB"));
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -160,6 +167,10 @@ void MainWindow::openWizard() {
     if (wizard->state().fit)
       dashboard_->setCalibration(wizard->state().fit->calibration, tr("from the wizard"));
     if (!wizard->state().raw.empty()) current_ = sessionFromWizard(wizard->state());
+    // Verify only fits nothing to take away: its fresh fit is a comparison, not a calibration.
+    if (current_ && current_->calibration && wizard->state().fit &&
+        wizard->state().path != WizardPath::VerifyOnly)
+      setExportableCalibration(current_->calibration, tr("the wizard's fit"));
   });
   wizard_ = wizard;
   wizard->show();
@@ -218,6 +229,7 @@ void MainWindow::openSession(const QString& path) {
       panel(role)->setChoice(
           {QString::fromStdString(d.protocol), QString::fromStdString(d.port), d.baud});
   }
+  setExportableCalibration(s.calibration, QFileInfo(path).fileName());
   current_ = std::move(s);
   QSettings().setValue(QStringLiteral("files/lastSession"), path);
   statusBar()->showMessage(
@@ -269,6 +281,7 @@ void MainWindow::openCalibrationFile() {
   try {
     const io::CalibrationFile file = io::readCalibrationFile(path.toStdString());
     dashboard_->setCalibration(file.fit.calibration, QFileInfo(path).fileName());
+    setExportableCalibration(file, QFileInfo(path).fileName());
     settings.setValue(QStringLiteral("files/last"), path);
     statusBar()->showMessage(tr("Calibration %1 applied to the live view").arg(path));
   } catch (const std::exception& e) {
@@ -295,6 +308,20 @@ void MainWindow::saveCalibrationFile() {
     QMessageBox::critical(this, tr("Cannot save the calibration"),
                           QString::fromStdString(e.what()));
   }
+}
+
+void MainWindow::setExportableCalibration(std::optional<io::CalibrationFile> file,
+                                          const QString& name) {
+  exportable_ = std::move(file);
+  exportableName_ = name;
+  exportAction_->setEnabled(exportable_.has_value());
+}
+
+void MainWindow::exportCalibrationFile() {
+  if (!exportable_) return;  // the action is disabled until there is a calibration
+  ExportDialog dialog(*exportable_, exportableName_, this);
+  if (dialog.exec() == QDialog::Accepted)
+    statusBar()->showMessage(tr("Calibration exported to %1").arg(dialog.writtenPath()));
 }
 
 void MainWindow::showPreferences() {

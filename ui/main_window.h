@@ -39,6 +39,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] HistoryView* historyView() const;
   /// The session loaded or last saved (what a new wizard starts from).
   [[nodiscard]] const std::optional<SessionFile>& currentSession() const { return current_; }
+  /// File > Export calibration... (enabled once a calibration is loaded or fitted).
+  [[nodiscard]] QAction* exportAction() const { return exportAction_; }
 
   /// Reads and applies a session file; on a malformed file nothing changes and the InputError
   /// (file and what is wrong) is rethrown. The GUI action shows it in a message box.
@@ -52,6 +54,9 @@ class MainWindow : public QMainWindow {
   void saveSessionFile();
   void openCalibrationFile();
   void saveCalibrationFile();
+  /// File > Export calibration...: the loaded or fitted calibration for an autopilot, a
+  /// firmware or MATLAB (ui/export_dialog.h).
+  void exportCalibrationFile();
   void showPreferences();
   void showHistory();  ///< Tools > History...: the calibration history of each device
   void showAbout();
@@ -66,10 +71,15 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   void saveSettings() const;
   [[nodiscard]] SessionFile collectSession() const;
+  /// The calibration File > Export writes (opened, from a session, or fitted by the wizard).
+  void setExportableCalibration(std::optional<io::CalibrationFile> file, const QString& name);
   LiveDashboard* dashboard_;
   QPointer<CalibrationWizard> wizard_;
   QPointer<HistoryView> history_;
   std::optional<SessionFile> current_;
+  std::optional<io::CalibrationFile> exportable_;
+  QString exportableName_;
+  QAction* exportAction_ = nullptr;
   DevicePanel* ahrsPanel_;
   DevicePanel* referencePanel_;
   DeviceSession* session_;

@@ -17,3 +17,5 @@ foreach(source ${ui_tests})
 endforeach()
 # The report test runs `magcal report` (and simulate, fit) and renders its PDFs with pdftoppm.
 add_dependencies(ui_report_pdf_test magcal)
+# The export test compares the workstation's files with `magcal export`'s.
+add_dependencies(ui_export_test magcal)

@@ -2,6 +2,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -9,6 +10,7 @@
 #include <QSettings>
 #include <QVBoxLayout>
 #include "core/io/calibration_file.h"
+#include "ui/export_dialog.h"
 #include "ui/history_recording.h"
 #include "ui/report.h"
 #include "ui/session_file.h"
@@ -21,7 +23,9 @@ FinishPage::FinishPage(WizardState& state)
       operator_(new QLineEdit(this)),
       location_(new QLineEdit(this)),
       summary_(new QLabel(this)),
-      saved_(new QLabel(this)) {
+      saved_(new QLabel(this)),
+      save_(new QPushButton(tr("Save calibration, session and report (HTML, PDF, JSON)..."), this)),
+      export_(new QPushButton(tr("Export calibration..."), this)) {
   setTitle(tr("8. Finish"));
   setSubTitle(tr("Save the calibration file and the session, and export the report."));
   QSettings settings;
@@ -34,18 +38,28 @@ FinishPage::FinishPage(WizardState& state)
   summary_->setMinimumHeight(2 * summary_->fontMetrics().lineSpacing() + 4);
   saved_->setMinimumHeight(6 * saved_->fontMetrics().lineSpacing() + 4);
   saved_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  auto* save =
-      new QPushButton(tr("Save calibration, session and report (HTML, PDF, JSON)..."), this);
+  save_->setObjectName(QStringLiteral("finishSave"));
+  export_->setObjectName(QStringLiteral("finishExport"));
+  export_->setToolTip(
+      tr("Write the calibration for ArduPilot, PX4, a MotionCal board, C or MATLAB"));
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(save_);
+  buttons->addWidget(export_);
+  buttons->addStretch(1);
   auto* form = new QFormLayout;
   form->addRow(tr("Operator"), operator_);
   form->addRow(tr("Location"), location_);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(summary_);
   layout->addLayout(form);
-  layout->addWidget(save, 0, Qt::AlignLeft);
+  layout->addLayout(buttons);
   layout->addWidget(saved_);
   layout->addStretch(1);
-  connect(save, &QPushButton::clicked, this, [this] {
+  connect(export_, &QPushButton::clicked, this, [this] {
+    const SessionFile session = sessionFromWizard(s_);
+    if (session.calibration) showExportDialog(*session.calibration, tr("the wizard's fit"), this);
+  });
+  connect(save_, &QPushButton::clicked, this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Folder for the calibration and the report"));
     if (dir.isEmpty()) return;
@@ -62,9 +76,11 @@ void FinishPage::initializePage() {
   const bool verify = s_.path == WizardPath::VerifyOnly;
   setSubTitle(verify ? tr("Save the session and the report of the check.")
                      : tr("Save the calibration file and the session, and export the report."));
-  if (auto* save = findChild<QPushButton*>())
-    save->setText(verify ? tr("Save session and report (HTML, PDF, JSON)...")
-                         : tr("Save calibration, session and report (HTML, PDF, JSON)..."));
+  save_->setText(verify ? tr("Save session and report (HTML, PDF, JSON)...")
+                        : tr("Save calibration, session and report (HTML, PDF, JSON)..."));
+  // Verify only fits for comparison, not to take away: nothing to export.
+  export_->setVisible(!verify);
+  export_->setEnabled(s_.fit.has_value());
   const bool wrote = s_.writeResult && s_.writeResult->ok();
   const QString written =
       wrote ? tr("<b style='color:#2ca02c'>written and verified</b>") : tr("<b>not written</b>");

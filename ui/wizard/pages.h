@@ -287,6 +287,8 @@ class FinishPage : public QWizardPage {
   QLineEdit* location_;
   QLabel* summary_;
   QLabel* saved_;
+  QPushButton* save_;
+  QPushButton* export_;  ///< the calibration for an autopilot, a firmware or MATLAB
 };
 
 }  // namespace magcal::ui
