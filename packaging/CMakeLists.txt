@@ -7,6 +7,13 @@ foreach(program magcal magcal-sim magcal-workstation)
   endif()
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/wmm DESTINATION ${CMAKE_INSTALL_DATADIR}/magcal)
+# The compiled translations (ui/CMakeLists.txt puts them in bin/translations); the programs look
+# in ../share/magcal-workstation/translations when there is no translations folder beside them.
+if(TARGET magcal_translations)
+  install(DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/translations/
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/magcal-workstation/translations
+          FILES_MATCHING PATTERN "*.qm")
+endif()
 
 # Desktop entry and hicolor icons: the scalable SVG plus PNGs rendered from it at build time.
 set(MAGCAL_ICON_SVG ${CMAKE_CURRENT_SOURCE_DIR}/icons/magcal-workstation.svg)

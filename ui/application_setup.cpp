@@ -6,6 +6,8 @@
 #include <QSettings>
 #include <QTranslator>
 
+#include "ui/report/report_render.h"
+
 // Resources of a static library are not registered unless something references them.
 static void initResources() { Q_INIT_RESOURCE(icons); }
 
@@ -29,9 +31,9 @@ QString installTranslations(const QString& language) {
     translator = nullptr;
   }
   if (code.startsWith(QLatin1String("en"))) return QStringLiteral("en");
-  // .qm files are compiled next to the programs (bin/translations) by the build.
+  // .qm files: bin/translations in a build tree, share/magcal-workstation/translations installed.
   auto* t = new QTranslator(qApp);
-  const QString dir = QApplication::applicationDirPath() + QStringLiteral("/translations");
+  const QString dir = report::translationsDirectory();
   if (t->load(QStringLiteral("magcal_") + code, dir)) {
     QApplication::installTranslator(t);
     translator = t;

@@ -132,6 +132,20 @@ report::PathSection verificationSection(const StoredCalibrationCheck& c) {
   return sec;
 }
 
+// Why the report has no training curve (English: the renderer translates the known reasons).
+std::string trainingMissingReason(const WizardState& s) {
+  switch (s.path) {
+    case WizardPath::MagnetometerOnly:
+      return "without a reference IMU there is no true heading to train a network on";
+    case WizardPath::VerifyOnly:
+      return "verify only checks the stored calibration and trains nothing";
+    case WizardPath::WithReference:
+      break;
+  }
+  return s.models ? "the training reported no epochs"
+                  : "the wizard did not reach the training step";
+}
+
 }  // namespace
 
 report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta& meta) {
@@ -164,6 +178,9 @@ report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta
                                 {"Verdict: NONE: " + s.verificationError.toStdString()},
                                 {}});
   }
+  for (const auto& p : s.trainingLoss)
+    m.trainingLoss.push_back({p.epoch, p.trainMse, p.validationMse});
+  m.trainingMissingReason = trainingMissingReason(s);
   m.chosenMethod = s.chosenMethod.toStdString();
   if (s.choice) {
     m.choiceWhy = s.choice->why;

@@ -20,6 +20,9 @@ namespace {
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json row(const Eigen::Vector3d& v) { return {number(v.x()), number(v.y()), number(v.z())}; }
 
+// Far beyond any training run (the wizard stops at 200), small enough to hold in an int.
+constexpr int kMaxEpochs = 1000000;
+
 // Reads with the key path in every message, so an error says exactly what is wrong where.
 class Reader {
  public:
@@ -156,6 +159,11 @@ json toJson(const SessionFile& s) {
   j["validation"] = {{"chosen_method", s.chosenMethod},
                      {"passed", s.validationPassed},
                      {"overridden", s.validationOverridden}};
+  json loss = json::array();  // [epoch, training, early-stopping (null: none)]
+  for (const auto& p : s.trainingLoss)
+    loss.push_back(
+        {p.epoch, p.train, std::isfinite(p.validation) ? json(p.validation) : json(nullptr)});
+  j["training_loss"] = std::move(loss);
   return j;
 }
 
@@ -236,6 +244,22 @@ SessionFile sessionFromJson(const json& j, const std::string& source) {
   s.chosenMethod = r.text(v, "chosen_method", "validation");
   s.validationPassed = r.flag(v, "passed", "validation");
   s.validationOverridden = r.flag(v, "overridden", "validation");
+  if (j.contains("training_loss")) {  // added later: older sessions have none
+    const json& loss = r.array(j, "training_loss");
+    for (std::size_t i = 0; i < loss.size(); ++i) {
+      const std::string where = "training_loss row " + std::to_string(i + 1);
+      if (!loss[i].is_array() || loss[i].size() != 3)
+        r.fail(where, "expected [epoch, training, early-stopping]");
+      report::TrainingLossPoint p;
+      const double epoch = r.value(loss[i][0], where, false);
+      if (epoch < 1 || epoch > kMaxEpochs || epoch != std::floor(epoch))
+        r.fail(where, "epoch must be a whole number 1.." + std::to_string(kMaxEpochs));
+      p.epoch = static_cast<int>(epoch);
+      p.train = r.value(loss[i][1], where, false);
+      p.validation = r.value(loss[i][2], where, true);
+      s.trainingLoss.push_back(p);
+    }
+  }
   return s;
 }
 

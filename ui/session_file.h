@@ -13,6 +13,7 @@
 #include "core/evaluation/heading_data.h"
 #include "core/io/calibration_file.h"
 #include "ui/expected_field.h"
+#include "ui/report/report_model.h"
 
 namespace magcal::ui {
 
@@ -44,6 +45,8 @@ struct SessionFile {
   std::optional<io::CalibrationFile> calibration;  ///< the fit, with the heading model if trained
   std::string chosenMethod;                        ///< heading correction chosen on validation
   bool validationPassed = false, validationOverridden = false;
+  /// The heading network's loss per epoch ("training_loss"; absent in older sessions).
+  std::vector<report::TrainingLossPoint> trainingLoss;
 };
 
 [[nodiscard]] nlohmann::json toJson(const SessionFile& session);

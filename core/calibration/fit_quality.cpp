@@ -17,7 +17,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 constexpr int kHeadings = 16;
-constexpr double kHeadingFailDeg = 2.0;  ///< predicted 1-sigma heading error that fails
+using namespace verdict_limits;
 
 // Everything reported, as a function of theta, so one numerical Jacobian propagates the
 // covariance to all of it: b(3), R, W(9, row-major), kx ky kz alpha beta gamma, heading errors.
@@ -300,7 +300,7 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
   }
   if (options.expectedFieldStrength) {
     const double e = *options.expectedFieldStrength;
-    if (std::abs(radius - e) > 0.2 * e)
+    if (std::abs(radius - e) > kExpectedFieldTolerance * e)
       v.reasons.push_back("radius out of range: " + fmt(radius, 2) + u +
                           " differs from the expected " + fmt(e, 2) + u +
                           " (world magnetic model) by more than 20 %");
@@ -313,19 +313,19 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
                         ".." + fmt(weig.eigenvalues()(2)) + " outside 0.2..5");
   else if (axisRatio > 1.5)
     v.warnings.push_back("strong soft iron or scale mismatch: axis ratio " + fmt(axisRatio));
-  if (r.residualRmsPercent > 5.0)
+  if (r.residualRmsPercent > kResidualFailPercent)
     v.reasons.push_back("residual too high: " + fmt(r.residualRmsPercent, 2) +
                         " % of the radius (limit 5 %)");
-  else if (r.residualRmsPercent > 2.5)
+  else if (r.residualRmsPercent > kResidualWarnPercent)
     v.warnings.push_back("residual high: " + fmt(r.residualRmsPercent, 2) + " % of the radius");
-  if (r.coverage.fraction < 0.2)
+  if (r.coverage.fraction < kCoverageMinFraction)
     v.reasons.push_back("coverage too low: " + fmt(100 * r.coverage.fraction, 0) +
                         " % of the 100 sphere regions hit (at least 20 % needed)");
-  else if (r.coverage.gapsPercent > 15.0)
+  else if (r.coverage.gapsPercent > kGapsWarnPercent)
     v.warnings.push_back("coverage: gaps " + fmt(r.coverage.gapsPercent, 1) +
                          " % (MotionCal needs < 15 %); turn the unit through more orientations");
   const double worstB = r.uncertainty.hardIron.maxCoeff();
-  if (worstB > 0.05 * radius)
+  if (worstB > kHardIronSigmaFailFraction * radius)
     v.reasons.push_back("hard iron not observable from these samples: 1-sigma up to " +
                         fmt(worstB, 2) + u + " (> 5 % of the radius)");
   if (obs.planar())
@@ -342,7 +342,7 @@ FitResult summarise(const std::vector<Eigen::Vector3d>& samples, const FitOption
     v.reasons.push_back("heading not determined by these samples: predicted heading error " +
                         fmt(r.predictedHeadingErrorDeg, 2) + " deg (1 sigma, limit " +
                         fmt(kHeadingFailDeg, 1) + " deg); turn the unit through more orientations");
-  else if (r.predictedHeadingErrorDeg > 1.0)
+  else if (r.predictedHeadingErrorDeg > kHeadingWarnDeg)
     v.warnings.push_back("predicted heading error " + fmt(r.predictedHeadingErrorDeg, 2) +
                          " deg (1 sigma) from the fit covariance");
   if (!options.accelerometer.empty()) {

@@ -10,6 +10,18 @@
 
 namespace magcal {
 
+/// The fit verdict's limits (fitQuality); the certificate (ui/report) states them from here.
+namespace verdict_limits {
+inline constexpr double kResidualFailPercent = 5.0;  ///< residual RMS above this % of R fails
+inline constexpr double kResidualWarnPercent = 2.5;  ///< ... above this % of R warns
+inline constexpr double kCoverageMinFraction = 0.2;  ///< of the 100 sphere regions hit
+inline constexpr double kGapsWarnPercent = 15.0;     ///< MotionCal's "send cal" gate (warning)
+inline constexpr double kHardIronSigmaFailFraction = 0.05;  ///< 1-sigma of b above this x R fails
+inline constexpr double kHeadingFailDeg = 2.0;  ///< predicted 1-sigma heading error that fails
+inline constexpr double kHeadingWarnDeg = 1.0;  ///< ... that warns
+inline constexpr double kExpectedFieldTolerance = 0.2;  ///< |R - WMM| above this x WMM fails
+}  // namespace verdict_limits
+
 /// How well the sample directions span the sphere, from the spread of unit directions about a
 /// centre: eigenvalues of their covariance (full sphere: 1/3 each; planar: smallest ~0).
 struct Observability {

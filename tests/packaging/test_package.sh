@@ -37,7 +37,8 @@ for f in usr/bin/magcal usr/bin/magcal-sim usr/bin/magcal-workstation \
   usr/share/icons/hicolor/48x48/apps/magcal-workstation.png \
   usr/share/icons/hicolor/256x256/apps/magcal-workstation.png \
   usr/share/man/man1/magcal.1.gz usr/share/man/man1/magcal-sim.1.gz \
-  usr/share/man/man1/magcal-workstation.1.gz; do
+  usr/share/man/man1/magcal-workstation.1.gz \
+  usr/share/magcal-workstation/translations/magcal_zh_CN.qm; do
   [ -s "$root/$f" ] || fail "$f missing or empty"
 done
 note "files: programs, WMM coefficients, desktop entry, icons, man pages"
@@ -86,6 +87,17 @@ installed=$(MAGCAL_RESOURCES="$root/usr/share/magcal" "$root/usr/bin/magcal" wmm
 [ "$installed" = "$wmm" ] || fail "installed WMM2025.COF gives another field than the built-in one"
 note "magcal wmm: F = $total uT, inclination $dip deg (installed coefficients agree)"
 "$root/usr/bin/magcal-sim" --help | grep -q '^usage: magcal-sim' || fail "magcal-sim --help"
+
+# The installed programs find the installed translations: a Chinese report from the installed
+# magcal (it fails with "no translation" when the .qm is not found) holds Chinese text.
+"$root/usr/bin/magcal" simulate --scenario tumble --samples 300 --seed 3 -o "$scratch/sim.csv" \
+  --truth "$scratch/truth.json" 2>/dev/null || fail "installed magcal simulate failed"
+"$root/usr/bin/magcal" fit "$scratch/sim.csv" -o "$scratch/cal.json" 2>/dev/null ||
+  fail "installed magcal fit failed"
+"$root/usr/bin/magcal" report "$scratch/cal.json" -o "$scratch/report-zh.html" --lang zh_CN ||
+  fail "installed magcal report --lang zh_CN did not find the installed translations"
+grep -q '磁力计校准证书' "$scratch/report-zh.html" || fail "the installed Chinese report is not Chinese"
+note "translations: installed .qm found by the installed magcal (Chinese report)"
 
 # The workstation under a virtual X server: its main window must appear, and it must still be
 # running when timeout stops it (exit 124), not have crashed.

@@ -155,6 +155,16 @@ report::HeadingSection headingSection() {
   return h;
 }
 
+// A network's loss falling from 1 (no better than no correction) over 60 epochs, the
+// early-stopping loss levelling off above it.
+std::vector<report::TrainingLossPoint> trainingCurve() {
+  std::vector<report::TrainingLossPoint> curve;
+  for (int epoch = 1; epoch <= 60; ++epoch)
+    curve.push_back(
+        {epoch, 0.05 + 0.95 * std::exp(-epoch / 8.0), 0.09 + 0.91 * std::exp(-epoch / 10.0)});
+  return curve;
+}
+
 }  // namespace
 
 class ReportPdfTest : public QObject {
@@ -217,13 +227,31 @@ class ReportPdfTest : public QObject {
       QCOMPARE(runMagcal({"report", session, "-o", pdf, "--lang", lang}, &err), 0);
       QVERIFY2(err.contains(QStringLiteral("4 charts")), qPrintable(err));
       QVERIFY2(!checkPages(pdf, "session-" + lang).empty(), qPrintable(lang));
+      const QString text = pdfText(pdf).simplified();
       if (lang == QLatin1String("zh_CN"))
-        QVERIFY(pdfText(pdf).contains(QStringLiteral("未连接参考")));
+        QVERIFY(text.contains(QStringLiteral("未连接参考")));
+      else  // no network without a reference: said in one sentence, no empty chart
+        QVERIFY2(text.contains(QStringLiteral("No network was trained: without a reference IMU")),
+                 qPrintable(text));
     }
     QCOMPARE(runMagcal({"report", session, "-o", d + "/session.html"}), 0);
     QFile html(d + "/session.html");
     QVERIFY(html.open(QIODevice::ReadOnly));
     QCOMPARE(html.readAll().count("<svg"), 4);
+
+    // A session that recorded the training curve (the wizard's, with a reference) carries it
+    // into the report: one chart more, holding its series.
+    auto trained = broadSession();
+    trained.reference = {"xsens", "/dev/ttyUSB1", 115200, "xsens on /dev/ttyUSB1"};
+    trained.trainingLoss = trainingCurve();
+    const QString trainedPath = d + "/session-trained.json";
+    ui::writeSessionFile(trainedPath.toStdString(), trained);
+    const auto back = ui::readSessionFile(trainedPath.toStdString());
+    QCOMPARE(back.trainingLoss.size(), trained.trainingLoss.size());
+    QCOMPARE(back.trainingLoss.back().validation, trained.trainingLoss.back().validation);
+    QString err;
+    QCOMPARE(runMagcal({"report", trainedPath, "-o", d + "/session-trained.pdf"}, &err), 0);
+    QVERIFY2(err.contains(QStringLiteral("5 charts")), qPrintable(err));
   }
 
   // Bad input: exit 2 naming the file and the key, nothing written.
@@ -256,6 +284,7 @@ class ReportPdfTest : public QObject {
       m.raw = session.raw;
       m.heading = headingSection();
       m.chosenMethod = "network";
+      m.trainingLoss = trainingCurve();
       m.validationKnown = m.validationPassed = true;
       m.validateRmsLimitDeg = 1.5;
       m.validateMaxLimitDeg = 4.0;
@@ -264,9 +293,23 @@ class ReportPdfTest : public QObject {
       const QString pdf = dir_.path() + "/wizard-" + lang + ".pdf";
       const auto layout = report::writeReportPdf(m, pdf);
       QCoreApplication::removeTranslator(&translator);
-      QCOMPARE(static_cast<int>(layout.charts.size()), 5);  // histogram, 3 projections, heading
+      // histogram, 3 projections, heading error, training loss
+      QCOMPARE(static_cast<int>(layout.charts.size()), 6);
       const auto pages = checkPages(pdf, "wizard-" + lang);
       QCOMPARE(static_cast<int>(pages.size()), layout.pages);
+      // The core's verdict warnings, solver and model notes come out in the report's language
+      // (BROAD 01 every 10th sample: 39 % MotionCal gaps, residual 3.8 % of R: two warnings).
+      const QString text = pdfText(pdf).simplified().remove(QLatin1Char(' '));
+      const auto& verdict = session.calibration->fit.verdict;
+      QVERIFY(!verdict.warnings.empty());
+      if (lang == QLatin1String("zh_CN")) {
+        QVERIFY2(text.contains(QStringLiteral("航向校正网络训练")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("覆盖：空缺")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("已收敛")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("预期航向误差")), qPrintable(text));
+        for (const auto& w : verdict.warnings)  // none left in English
+          QVERIFY2(!text.contains(QString::fromStdString(w).remove(QLatin1Char(' '))), w.c_str());
+      }
       for (const auto& c : layout.charts) {
         const int n = seriesPixels(pages[c.page], c.rectMm, c.seriesColor);
         QVERIFY2(n >= kMinSeriesPixels,

@@ -6,6 +6,7 @@ add_library(magcal_report STATIC
   report_document.cpp report_document.h
   report_charts.cpp report_charts.h
   report_render.cpp report_render.h
+  core_messages.cpp core_messages.h
   ${CMAKE_CURRENT_SOURCE_DIR}/../session_file.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../session_file.h)
 target_include_directories(magcal_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(magcal_report PUBLIC Qt5::Gui Qt5::Svg magcal_core)

@@ -35,8 +35,13 @@ double niceStep(double span, int targetTicks) {
   return 10 * mag;
 }
 
+// As many decimals as the step needs (0.25 needs two: with one, 0.25 and 0.75 would print as
+// 0.3 and 0.8).
 QString tickText(double v, double step) {
-  const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  int decimals = 0;
+  for (double scaled = step; decimals < 6 && std::abs(scaled - std::round(scaled)) > 1e-6 * scaled;
+       scaled *= 10)
+    ++decimals;
   return QString::number(std::abs(v) < step * 1e-6 ? 0.0 : v, 'f', decimals);
 }
 
@@ -231,9 +236,10 @@ Chart plotChart(const QString& caption, const Axes& axes, std::vector<Series2D> 
       y.include(-*axes.circleRadius), y.include(*axes.circleRadius);
     }
     if (axes.xRange) x = {(*axes.xRange)[0], (*axes.xRange)[1]};
+    if (axes.yFromZero) y.include(0);
     if (!axes.equalScale) {
       const double pad = 0.08 * std::max(y.hi - y.lo, 1e-6);
-      y = {y.lo - pad, y.hi + pad};
+      y = {axes.yFromZero && y.lo >= 0 ? 0.0 : y.lo - pad, y.hi + pad};
     }
     Frame f(p, area, x, y, axes.x, axes.y, axes.equalScale, axes.xTick);
     p.save();

@@ -28,6 +28,7 @@ struct Axes {
   std::optional<double> circleRadius;           ///< a dashed circle of this radius about the origin
   std::optional<std::array<double, 2>> xRange;  ///< fixed x range (heading 0..360)
   double xTick = 0;                             ///< fixed x tick step (0: automatic)
+  bool yFromZero = false;  ///< y starts at 0 (a loss, which cannot be negative)
 };
 
 /// Histograms of two sets of values on shared bins (counts), legend with the names.

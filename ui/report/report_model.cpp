@@ -43,6 +43,11 @@ ReportModel reportModelFromSession(const ui::SessionFile& s, const std::string& 
   m.validationPassed = s.validationPassed;
   m.validationOverridden = s.validationOverridden;
   const bool hadReference = !s.reference.protocol.empty() || !s.recording.refHeadingDeg.empty();
+  m.trainingLoss = s.trainingLoss;
+  m.trainingMissingReason =
+      hadReference ? "the session records no training curve (saved before training, or by an "
+                     "older workstation)"
+                   : "without a reference IMU there is no true heading to train a network on";
   m.headingSkippedReason =
       hadReference ? "the session file stores the heading recording but not the held-out "
                      "comparison the wizard computed; the wizard's own report shows it"
@@ -61,6 +66,10 @@ ReportModel reportModelFromCalibration(const io::CalibrationFile& file, const st
   m.identity.software = file.provenance.software;
   m.identity.inputFile = file.provenance.inputFile;
   m.identity.inputSha256 = file.provenance.inputSha256;
+  m.trainingMissingReason = file.headingModel
+                                ? "a calibration file holds the trained model but not its training "
+                                  "curve; the wizard's report and the session's show it"
+                                : "the calibration holds no heading-correction network";
   m.headingSkippedReason =
       "a calibration file holds the magnetometer fit only; heading is compared on a session with "
       "a reference IMU (wizard) or by magcal evaluate";

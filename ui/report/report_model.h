@@ -38,6 +38,14 @@ struct HeadingSection {
   double timeOffsetS = 0;
 };
 
+/// The heading-correction network's loss after one training epoch (relative MSE: the correction's
+/// mean squared error over the uncorrected one, so 1 means no better than no correction).
+struct TrainingLossPoint {
+  int epoch = 0;
+  double train = 0;
+  double validation = 0;  ///< on the early-stopping blocks; NaN when there were none
+};
+
 struct WriteBackTrace {
   bool attempted = false;
   bool ok = false;
@@ -68,6 +76,10 @@ struct ReportModel {
   /// Why there is no heading comparison (no reference connected, verify-only run, ...); filled by
   /// whoever knows, shown instead of the heading section.
   std::string headingSkippedReason;
+  /// The network's training curve; empty when no network was trained, and then
+  /// trainingMissingReason says why in one sentence (English; translated by the renderer).
+  std::vector<TrainingLossPoint> trainingLoss;
+  std::string trainingMissingReason;
   std::string pathDescription;            ///< the wizard path taken; empty outside the wizard
   std::vector<PathSection> pathSections;  ///< shown after the verdict
   std::string chosenMethod;               ///< heading correction chosen on validation blocks

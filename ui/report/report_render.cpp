@@ -1,10 +1,13 @@
 #include "ui/report/report_render.h"
 
 #include <Eigen/Geometry>
+#include <QDir>
 #include <QTranslator>
 #include <cmath>
 
+#include "core/calibration/fit_quality.h"
 #include "core/io/atomic_write.h"
+#include "ui/report/core_messages.h"
 #include "ui/report/report_charts.h"
 
 namespace magcal::report {
@@ -15,14 +18,14 @@ using T = ReportText;
 constexpr double kPi = 3.14159265358979323846;
 const QColor kPass(30, 130, 40), kFail(190, 30, 30), kNote(90, 90, 90);
 
-// The limits core/calibration/fit_quality.cpp applies to every fit (stated on the certificate so
-// a reader sees what "pass" meant); keep in step with that file.
-constexpr double kResidualLimitPercent = 5.0;
-constexpr double kCoverageMinPercent = 20.0;
-constexpr double kGapsWarnPercent = 15.0;  // MotionCal's "send cal" gate (a warning here)
-constexpr double kHardIronSigmaLimitPercent = 5.0;
-constexpr double kHeadingPredictedLimitDeg = 2.0;
-constexpr double kFieldToleranceFraction = 0.2;
+// The limits core/calibration/fit_quality.cpp applies to every fit, stated on the certificate so
+// a reader sees what "pass" meant.
+constexpr double kResidualLimitPercent = verdict_limits::kResidualFailPercent;
+constexpr double kCoverageMinPercent = 100 * verdict_limits::kCoverageMinFraction;
+constexpr double kGapsWarnPercent = verdict_limits::kGapsWarnPercent;
+constexpr double kHardIronSigmaLimitPercent = 100 * verdict_limits::kHardIronSigmaFailFraction;
+constexpr double kHeadingPredictedLimitDeg = verdict_limits::kHeadingFailDeg;
+constexpr double kFieldToleranceFraction = verdict_limits::kExpectedFieldTolerance;
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 QString num(double v, int decimals) { return QString::number(v, 'f', decimals); }
@@ -120,9 +123,9 @@ void verdictSection(Document& d, const ReportModel& m) {
         {T::tr("Write-back"), T::tr("read back equal"), QString(), passText(m.writeBack.ok)});
   d.blocks.push_back(tableBlock(std::move(rows), {2.2, 1.8, 1.6, 1.0}));
   for (const auto& r : f.verdict.reasons)
-    d.blocks.push_back(paragraphBlock(T::tr("Reason: %1").arg(q(r)), kFail));
+    d.blocks.push_back(paragraphBlock(T::tr("Reason: %1").arg(translateCoreMessage(r)), kFail));
   for (const auto& w : f.verdict.warnings)
-    d.blocks.push_back(paragraphBlock(T::tr("Warning: %1").arg(q(w)), kNote));
+    d.blocks.push_back(paragraphBlock(T::tr("Warning: %1").arg(translateCoreMessage(w)), kNote));
 }
 
 std::vector<double> deviationPercent(const std::vector<double>& v) {
@@ -244,6 +247,38 @@ void headingSection(Document& d, const ReportModel& m) {
   d.blocks.push_back(tableBlock(std::move(table)));
 }
 
+void trainingSection(Document& d, const ReportModel& m) {
+  d.blocks.push_back(headingBlock(T::tr("Heading-correction network training")));
+  if (m.trainingLoss.empty()) {
+    d.blocks.push_back(paragraphBlock(
+        T::tr("No network was trained: %1.")
+            .arg(m.trainingMissingReason.empty()
+                     ? T::tr("no training was recorded")
+                     // English from the Qt-free model; the known reasons are translated here.
+                     : T::tr(m.trainingMissingReason.c_str())),
+        kNote));
+    return;
+  }
+  Series2D train{T::tr("training"), kCalibratedColor, {}, true};
+  Series2D early{T::tr("early-stopping blocks"), kRawColor, {}, true};
+  for (const auto& p : m.trainingLoss) {
+    train.points.push_back({double(p.epoch), p.train});
+    if (std::isfinite(p.validation)) early.points.push_back({double(p.epoch), p.validation});
+  }
+  std::vector<Series2D> series{train};
+  if (!early.points.empty()) series.push_back(early);
+  Axes axes;
+  axes.x = T::tr("epoch");
+  axes.y = T::tr("relative MSE");
+  axes.yFromZero = true;
+  d.blocks.push_back(chartsBlock({plotChart(
+      T::tr("Loss of the heading-correction network after each of its %1 epochs: mean squared "
+            "heading error relative to the uncorrected one (1 = no better than no correction), "
+            "on the training samples and on the early-stopping blocks that ended the training.")
+          .arg(m.trainingLoss.size()),
+      axes, series, 0.42)}));
+}
+
 double rotationAngleDeg(const Eigen::Matrix3d& r) {
   return Eigen::AngleAxisd(r).angle() * 180.0 / kPi;
 }
@@ -284,7 +319,7 @@ void parameterSection(Document& d, const ReportModel& m) {
                  num(f.coverage.wobblePercent, 2), num(f.coverage.fitErrorPercent, 2))},
        {T::tr("Solver"), T::tr("%1 iterations, %2; %3 samples down-weighted")
                              .arg(f.iterations)
-                             .arg(q(f.terminationReason))
+                             .arg(translateCoreMessage(f.terminationReason))
                              .arg(f.outliersDownweighted)}},
       {2.2, 2.0}));
 
@@ -342,7 +377,7 @@ void methodSection(Document& d, const ReportModel& m) {
                                      T::tr("Training RMS"), T::tr("Chosen"), T::tr("Note")}};
       for (const auto& c : f.candidates)
         rows.push_back({q(toString(c.model)), num(c.heldOutRms, 4), num(c.trainRms, 4),
-                        c.chosen ? T::tr("yes") : QString(), q(c.note)});
+                        c.chosen ? T::tr("yes") : QString(), translateCoreMessage(c.note)});
       d.blocks.push_back(tableBlock(std::move(rows), {1, 1.3, 1.1, 0.8, 2.5}));
     }
   }
@@ -413,6 +448,7 @@ Document buildReportDocument(const ReportModel& m) {
   pathSections(d, m);
   samplesSection(d, m);
   headingSection(d, m);
+  trainingSection(d, m);
   parameterSection(d, m);
   methodSection(d, m);
   writeBackSection(d, m);
@@ -425,6 +461,13 @@ PdfLayout writeReportPdf(const ReportModel& model, const QString& path) {
 
 void writeReportHtml(const ReportModel& model, const QString& path) {
   io::writeFileAtomically(path.toStdString(), toHtml(buildReportDocument(model)).toStdString());
+}
+
+QString translationsDirectory() {
+  const QString programs = QCoreApplication::applicationDirPath();
+  const QString built = programs + QStringLiteral("/translations");
+  if (QDir(built).exists()) return built;
+  return QDir::cleanPath(programs + QStringLiteral("/../share/magcal-workstation/translations"));
 }
 
 bool installReportLanguage(const QString& language, const QString& directory) {

@@ -21,6 +21,9 @@ void writeReportHtml(const ReportModel& model, const QString& path);
 
 /// Installs magcal_<language>.qm (from directory) for the report text; "en" needs none. Returns
 /// false when the file is missing. The caller owns the application object.
+/// Where the .qm files are: <program folder>/translations in a build tree, else the package's
+/// <prefix>/share/magcal-workstation/translations beside <prefix>/bin.
+[[nodiscard]] QString translationsDirectory();
 bool installReportLanguage(const QString& language, const QString& directory);
 
 }  // namespace magcal::report

@@ -168,6 +168,7 @@ class TrainPage : public QWizardPage {
   void finished();
   WizardState& s_;
   TimeChart* loss_;
+  std::shared_ptr<std::vector<neural::TrainProgress>> lossHistory_;
   QTableWidget* table_;
   QLabel* status_;
   QProgressBar* progress_;

@@ -40,6 +40,8 @@ SessionFile sessionFromWizard(const WizardState& st) {
   s.chosenMethod = st.chosenMethod.toStdString();
   s.validationPassed = st.validationPassed;
   s.validationOverridden = st.validationOverridden;
+  for (const auto& p : st.trainingLoss)
+    s.trainingLoss.push_back({p.epoch, p.trainMse, p.validationMse});
   s.ahrs.identity = st.deviceIdentity.toStdString();
   if (st.session) {
     for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
@@ -72,6 +74,8 @@ void restoreWizard(const SessionFile& s, WizardState& st) {
   st.chosenMethod = QString::fromStdString(s.chosenMethod);
   st.validationPassed = s.validationPassed;
   st.validationOverridden = s.validationOverridden;
+  st.trainingLoss.clear();
+  for (const auto& p : s.trainingLoss) st.trainingLoss.push_back({p.epoch, p.train, p.validation});
   st.deviceIdentity = QString::fromStdString(s.ahrs.identity);
   // A session made without a reference continues on the magnetometer-only path (the wizard then
   // starts at the fit and goes on to the held-out check, not to the heading pages).

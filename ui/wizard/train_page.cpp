@@ -68,6 +68,7 @@ void TrainPage::cancel() {
 void TrainPage::start() {
   if (watcher_.isRunning() || !s_.headingData) return;
   s_.models.reset();
+  s_.trainingLoss.clear();
   s_.comparison.reset();
   s_.selection.reset();
   s_.choice.reset();
@@ -109,7 +110,11 @@ void TrainPage::start() {
   options.network.training.cancel = cancelFlag_.get();
   // Progress arrives on the training thread; it is posted to the page, which draws it.
   QPointer<TrainPage> self(this);
-  options.network.training.progress = [self](const neural::TrainProgress& p) {
+  // Kept on the training thread too, and read only once it has finished: the report's chart.
+  lossHistory_ = std::make_shared<std::vector<neural::TrainProgress>>();
+  options.network.training.progress = [self,
+                                       history = lossHistory_](const neural::TrainProgress& p) {
+    history->push_back(p);
     QMetaObject::invokeMethod(
         qApp,
         [self, p] {
@@ -151,6 +156,7 @@ void TrainPage::finished() {
     return;
   }
   s_.models = *pending_;
+  s_.trainingLoss = *lossHistory_;
   s_.comparison = *pendingComparison_;
   s_.selection = *pendingSelection_;
   // The three methods the wizard can write (the Fourier series stays in the report's table).

@@ -12,6 +12,7 @@
 #include "core/evaluation/heading_data.h"
 #include "core/evaluation/method_choice.h"
 #include "core/neural/time_split.h"
+#include "core/neural/trainer.h"
 #include "device/simulator/motion.h"
 #include "device/writeback/write_result.h"
 #include "ui/live_dashboard.h"
@@ -68,6 +69,9 @@ struct WizardState {
   std::optional<evaluation::HeadingData> headingData;
   // Train
   std::optional<evaluation::HeadingModels> models;
+  /// The network's loss after each epoch (relative MSE: 1 = no better than no correction), for
+  /// the report's training chart.
+  std::vector<neural::TrainProgress> trainingLoss;
   neural::TimeSplit split;
   std::optional<evaluation::HeadingComparison>
       selection;  ///< on the validation blocks: picks the method

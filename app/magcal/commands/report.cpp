@@ -49,7 +49,7 @@ int runReport(const std::vector<std::string>& argv) {
   static char qtName[] = "magcal";
   static char* qtArgv[] = {qtName, nullptr};
   QGuiApplication app(qtArgc, qtArgv);
-  const QString translations = QCoreApplication::applicationDirPath() + "/translations";
+  const QString translations = report::translationsDirectory();
   if (!report::installReportLanguage(QString::fromStdString(lang), translations)) {
     std::cerr << "magcal report: no translation magcal_" << lang << ".qm in "
               << translations.toStdString() << "\n";

@@ -400,6 +400,18 @@
         <source>Save session and report (HTML, PDF, JSON)...</source>
         <translation>保存会话和报告（HTML、PDF、JSON）……</translation>
     </message>
+    <message>
+        <source>Export calibration...</source>
+        <translation>导出校准...</translation>
+    </message>
+    <message>
+        <source>Write the calibration for ArduPilot, PX4, a MotionCal board, C or MATLAB</source>
+        <translation>将校准写成 ArduPilot、PX4、MotionCal 板、C 或 MATLAB 可用的格式</translation>
+    </message>
+    <message>
+        <source>the wizard&apos;s fit</source>
+        <translation>向导的拟合结果</translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::FitPage</name>
@@ -1252,6 +1264,22 @@
     <message>
         <source>&amp;History...</source>
         <translation>历史(&amp;H)...</translation>
+    </message>
+    <message>
+        <source>&amp;Export calibration...</source>
+        <translation>导出校准(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Write the calibration for ArduPilot, PX4, a MotionCal board, C or MATLAB</source>
+        <translation>将校准写成 ArduPilot、PX4、MotionCal 板、C 或 MATLAB 可用的格式</translation>
+    </message>
+    <message>
+        <source>Calibration exported to %1</source>
+        <translation>校准已导出到 %1</translation>
+    </message>
+    <message>
+        <source>the wizard&apos;s fit</source>
+        <translation>向导的拟合结果</translation>
     </message>
 </context>
 <context>
@@ -2223,6 +2251,314 @@
     <message>
         <source>no reference heading was recorded</source>
         <translation>未记录参考航向</translation>
+    </message>
+    <message>
+        <source>Heading-correction network training</source>
+        <translation>航向校正网络训练</translation>
+    </message>
+    <message>
+        <source>No network was trained: %1.</source>
+        <translation>未训练网络：%1。</translation>
+    </message>
+    <message>
+        <source>no training was recorded</source>
+        <translation>未记录训练过程</translation>
+    </message>
+    <message>
+        <source>training</source>
+        <translation>训练样本</translation>
+    </message>
+    <message>
+        <source>early-stopping blocks</source>
+        <translation>早停数据块</translation>
+    </message>
+    <message>
+        <source>epoch</source>
+        <translation>训练轮次</translation>
+    </message>
+    <message>
+        <source>relative MSE</source>
+        <translation>相对均方误差</translation>
+    </message>
+    <message>
+        <source>Loss of the heading-correction network after each of its %1 epochs: mean squared heading error relative to the uncorrected one (1 = no better than no correction), on the training samples and on the early-stopping blocks that ended the training.</source>
+        <translation>航向校正网络在其 %1 个训练轮次中每轮之后的损失：相对于未校正航向误差的均方误差（1 表示不比不校正更好），分别在训练样本和结束训练的早停数据块上计算。</translation>
+    </message>
+    <message>
+        <source>without a reference IMU there is no true heading to train a network on</source>
+        <translation>没有参考 IMU，就没有可用于训练网络的真实航向</translation>
+    </message>
+    <message>
+        <source>verify only checks the stored calibration and trains nothing</source>
+        <translation>仅验证模式只检查设备中存储的校准，不训练任何模型</translation>
+    </message>
+    <message>
+        <source>the training reported no epochs</source>
+        <translation>训练未报告任何轮次</translation>
+    </message>
+    <message>
+        <source>the wizard did not reach the training step</source>
+        <translation>向导未进行到训练步骤</translation>
+    </message>
+    <message>
+        <source>the session records no training curve (saved before training, or by an older workstation)</source>
+        <translation>会话未记录训练曲线（在训练前保存，或由旧版工作站保存）</translation>
+    </message>
+    <message>
+        <source>a calibration file holds the trained model but not its training curve; the wizard&apos;s report and the session&apos;s show it</source>
+        <translation>校准文件保存训练好的模型，但不保存其训练曲线；向导报告和会话报告中有此曲线</translation>
+    </message>
+    <message>
+        <source>the calibration holds no heading-correction network</source>
+        <translation>该校准不含航向校正网络</translation>
+    </message>
+</context>
+<context>
+    <name>magcal::report::CoreMessages</name>
+    <message>
+        <source>radius out of range: field strength %1 %2 outside %3..%4 %5</source>
+        <translation>半径超出范围：场强 %1 %2 不在 %3..%4 %5 之内</translation>
+    </message>
+    <message>
+        <source>offsets too large: |hard iron| %1 %2 above %3 %4</source>
+        <translation>偏移过大：|硬铁| %1 %2 超过 %3 %4</translation>
+    </message>
+    <message>
+        <source>offsets too large: |hard iron| is %1 times the field radius</source>
+        <translation>偏移过大：|硬铁| 为场半径的 %1 倍</translation>
+    </message>
+    <message>
+        <source>radius out of range: %1 %2 differs from the expected %3 %4 (world magnetic model) by more than 20 %</source>
+        <translation>半径超出范围：%1 %2 与预期值 %3 %4（世界磁场模型）相差超过 20 %</translation>
+    </message>
+    <message>
+        <source>scaling implausible: soft-iron eigenvalues %1..%2 outside 0.2..5</source>
+        <translation>缩放不合理：软铁特征值 %1..%2 超出 0.2..5</translation>
+    </message>
+    <message>
+        <source>strong soft iron or scale mismatch: axis ratio %1</source>
+        <translation>软铁较强或各轴比例失配：轴比 %1</translation>
+    </message>
+    <message>
+        <source>residual too high: %1 % of the radius (limit 5 %)</source>
+        <translation>残差过高：为半径的 %1 %（上限 5 %）</translation>
+    </message>
+    <message>
+        <source>residual high: %1 % of the radius</source>
+        <translation>残差偏高：为半径的 %1 %</translation>
+    </message>
+    <message>
+        <source>coverage too low: %1 % of the 100 sphere regions hit (at least 20 % needed)</source>
+        <translation>覆盖率过低：100 个球面区域中仅覆盖 %1 %（至少需要 20 %）</translation>
+    </message>
+    <message>
+        <source>coverage: gaps %1 % (MotionCal needs &lt; 15 %); turn the unit through more orientations</source>
+        <translation>覆盖：空缺 %1 %（MotionCal 要求 &lt; 15 %）；请将设备转过更多姿态</translation>
+    </message>
+    <message>
+        <source>hard iron not observable from these samples: 1-sigma up to %1 %2 (&gt; 5 % of the radius)</source>
+        <translation>这些样本无法确定硬铁：1σ 最大 %1 %2（&gt; 半径的 5 %）</translation>
+    </message>
+    <message>
+        <source>planar data: the vertical offset and the xz/yz soft-iron terms are not observable; the fit leans on priors (give the location for the WMM field strength)</source>
+        <translation>平面数据：垂直偏移和 xz/yz 软铁项不可观测；拟合依赖先验（请提供位置以获得 WMM 场强）</translation>
+    </message>
+    <message>
+        <source>narrow tilt: sample directions cover only a cap of the sphere; the full ellipsoid is ill-conditioned and held by priors</source>
+        <translation>倾斜范围窄：样本方向只覆盖球面的一小块；完整椭球病态，由先验约束</translation>
+    </message>
+    <message>
+        <source>heading not determined by these samples: predicted heading error %1 deg (1 sigma, limit %2 deg); turn the unit through more orientations</source>
+        <translation>这些样本无法确定航向：预测航向误差 %1°（1σ，上限 %2°）；请将设备转过更多姿态</translation>
+    </message>
+    <message>
+        <source>predicted heading error %1 deg (1 sigma) from the fit covariance</source>
+        <translation>由拟合协方差预测的航向误差为 %1°（1σ）</translation>
+    </message>
+    <message>
+        <source>dip angle varies by %1 deg (1 sigma) against the accelerometer: disturbance or motion</source>
+        <translation>相对加速度计的磁倾角变化 %1°（1σ）：存在干扰或运动</translation>
+    </message>
+    <message>
+        <source>mean dip %1 deg differs from the expected %2 deg</source>
+        <translation>平均磁倾角 %1° 与预期的 %2° 不符</translation>
+    </message>
+    <message>
+        <source>converged (relative cost change below 1e-8)</source>
+        <translation>已收敛（代价相对变化小于 1e-8）</translation>
+    </message>
+    <message>
+        <source>converged (no further decrease)</source>
+        <translation>已收敛（代价不再下降）</translation>
+    </message>
+    <message>
+        <source>iteration limit</source>
+        <translation>达到迭代上限</translation>
+    </message>
+    <message>
+        <source>current calibration kept</source>
+        <translation>保留当前校准</translation>
+    </message>
+    <message>
+        <source>chosen: expected heading error %1 deg (sigma %2, bias %3 against %4); reference: lowest held-out residual</source>
+        <translation>选定：预期航向误差 %1°（σ %2，相对 %4 的偏差 %3）；基准：留出残差最低</translation>
+    </message>
+    <message>
+        <source>chosen: expected heading error %1 deg (sigma %2, bias %3 against %4)</source>
+        <translation>选定：预期航向误差 %1°（σ %2，相对 %4 的偏差 %3）</translation>
+    </message>
+    <message>
+        <source>refused: expected heading error %1 deg (sigma %2, bias %3 against %4); reference: lowest held-out residual</source>
+        <translation>未选：预期航向误差 %1°（σ %2，相对 %4 的偏差 %3）；基准：留出残差最低</translation>
+    </message>
+    <message>
+        <source>refused: expected heading error %1 deg (sigma %2, bias %3 against %4)</source>
+        <translation>未选：预期航向误差 %1°（σ %2，相对 %4 的偏差 %3）</translation>
+    </message>
+</context>
+<context>
+    <name>magcal::ui::ExportDialog</name>
+    <message>
+        <source>ArduPilot parameters</source>
+        <translation>ArduPilot 参数</translation>
+    </message>
+    <message>
+        <source>ArduPilot parameter files (*.param)</source>
+        <translation>ArduPilot 参数文件 (*.param)</translation>
+    </message>
+    <message>
+        <source>COMPASS_OFS, DIA, ODI and SCALE as NAME,VALUE lines (Mission Planner, MAVProxy), in milligauss: corrected = M (SCALE (raw + OFS)).</source>
+        <translation>COMPASS_OFS、DIA、ODI 和 SCALE，每行 NAME,VALUE（Mission Planner、MAVProxy），单位毫高斯：校正值 = M (SCALE (原始值 + OFS))。</translation>
+    </message>
+    <message>
+        <source>PX4 parameters</source>
+        <translation>PX4 参数</translation>
+    </message>
+    <message>
+        <source>PX4 parameter files (*.params)</source>
+        <translation>PX4 参数文件 (*.params)</translation>
+    </message>
+    <message>
+        <source>CAL_MAGn offsets, scales and off-diagonals in gauss, in QGroundControl&apos;s parameter file: corrected = S (raw - OFF).</source>
+        <translation>CAL_MAGn 的偏移、比例和非对角项，单位高斯，QGroundControl 参数文件格式：校正值 = S (原始值 - OFF)。</translation>
+    </message>
+    <message>
+        <source>MotionCal EEPROM image</source>
+        <translation>MotionCal EEPROM 映像</translation>
+    </message>
+    <message>
+        <source>EEPROM images (*.bin)</source>
+        <translation>EEPROM 映像 (*.bin)</translation>
+    </message>
+    <message>
+        <source>The 68-byte image MotionCal sends and Adafruit_Sensor_Calibration stores (hard iron, soft iron, field strength, CRC-16).</source>
+        <translation>MotionCal 发送、Adafruit_Sensor_Calibration 存储的 68 字节映像（硬铁、软铁、场强、CRC-16）。</translation>
+    </message>
+    <message>
+        <source>C header</source>
+        <translation>C 头文件</translation>
+    </message>
+    <message>
+        <source>C headers (*.h)</source>
+        <translation>C 头文件 (*.h)</translation>
+    </message>
+    <message>
+        <source>static const float arrays and an inline function applying W (raw - b).</source>
+        <translation>static const float 数组和一个计算 W (raw - b) 的内联函数。</translation>
+    </message>
+    <message>
+        <source>MATLAB (A, b, expmfs)</source>
+        <translation>MATLAB (A, b, expmfs)</translation>
+    </message>
+    <message>
+        <source>MATLAB scripts (*.m)</source>
+        <translation>MATLAB 脚本 (*.m)</translation>
+    </message>
+    <message>
+        <source>A, b and expmfs in the convention of MATLAB&apos;s magcal: C = (D - b) A, A = W&apos;.</source>
+        <translation>按 MATLAB magcal 约定的 A、b 和 expmfs：C = (D - b) A，A = W&apos;。</translation>
+    </message>
+    <message>
+        <source>Leave out the rotation part of W if it has one</source>
+        <translation>若 W 含旋转部分，则将其舍去</translation>
+    </message>
+    <message>
+        <source>ArduPilot, PX4 and the EEPROM hold only a symmetric matrix. Without this a non-symmetric W is refused; with it the symmetric part S of W = R S is exported and the angle of R is reported.</source>
+        <translation>ArduPilot、PX4 和 EEPROM 只能保存对称矩阵。不勾选时拒绝非对称的 W；勾选后导出 W = R S 的对称部分 S，并报告 R 的角度。</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Export calibration</source>
+        <translation>导出校准</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>格式</translation>
+    </message>
+    <message>
+        <source>Magnetometer instance</source>
+        <translation>磁力计编号</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>Calibration: %1</source>
+        <translation>校准：%1</translation>
+    </message>
+    <message>
+        <source>Export calibration as %1</source>
+        <translation>将校准导出为 %1</translation>
+    </message>
+    <message>
+        <source>Choose the file to write (type its name or press Browse...).</source>
+        <translation>请选择要写入的文件（输入文件名或点击“浏览...”）。</translation>
+    </message>
+    <message>
+        <source>Cannot export the calibration</source>
+        <translation>无法导出校准</translation>
+    </message>
+    <message>
+        <source>The calibration cannot be written as %1; %2 was not written.
+
+%3</source>
+        <translation>该校准无法写成 %1；未写入 %2。
+
+%3</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message>
+        <source>Cannot write %1:
+%2
+
+Nothing was written; a file already there is unchanged.</source>
+        <translation>无法写入 %1：
+%2
+
+未写入任何内容；已有的同名文件保持不变。</translation>
+    </message>
+    <message>
+        <source>Exported, with warnings</source>
+        <translation>已导出，但有警告</translation>
+    </message>
+    <message>
+        <source>%1 written (%2, %3 bytes). Before loading it, note:
+
+- %4</source>
+        <translation>已写入 %1（%2，%3 字节）。加载前请注意：
+
+- %4</translation>
     </message>
 </context>
 </TS>
