@@ -171,6 +171,7 @@ report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta
   }
   if (s.path == WizardPath::VerifyOnly) {
     m.headingSkippedReason = "verify only: the stored calibration was checked, no heading recorded";
+    m.verificationVerdict = s.verification ? verdictName(s.verification->verdict) : "none";
     if (s.verification)
       m.pathSections.push_back(verificationSection(*s.verification));
     else

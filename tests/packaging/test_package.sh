@@ -91,8 +91,8 @@ note "magcal wmm: F = $total uT, inclination $dip deg (installed coefficients ag
 # The installed programs find the installed translations: a Chinese report from the installed
 # magcal (it fails with "no translation" when the .qm is not found) holds Chinese text.
 "$root/usr/bin/magcal" simulate --scenario tumble --samples 300 --seed 3 -o "$scratch/sim.csv" \
-  --truth "$scratch/truth.json" 2>/dev/null || fail "installed magcal simulate failed"
-"$root/usr/bin/magcal" fit "$scratch/sim.csv" -o "$scratch/cal.json" 2>/dev/null ||
+  --truth "$scratch/truth.json" >/dev/null 2>&1 || fail "installed magcal simulate failed"
+"$root/usr/bin/magcal" fit "$scratch/sim.csv" -o "$scratch/cal.json" >/dev/null 2>&1 ||
   fail "installed magcal fit failed"
 "$root/usr/bin/magcal" report "$scratch/cal.json" -o "$scratch/report-zh.html" --lang zh_CN ||
   fail "installed magcal report --lang zh_CN did not find the installed translations"

@@ -70,14 +70,16 @@ class PdfFlow {
     y_ = top_;
   }
 
-  void add(const Block& b) {
+  /// `next`: the block after this one (a heading stays with a whole chart row that follows it).
+  void add(const Block& b, const Block* next) {
     switch (b.kind) {
       case Block::Kind::Title:
         text(b.text, reportFont(kTitlePt, true), b.color, 0);
         break;
       case Block::Kind::Heading:
-        // Keep a heading with at least 35 mm of what follows it.
-        if (y_ > top_ && y_ + px(35) > bottom_) newPage();
+        // Keep a heading with at least 35 mm of what follows it, or with the whole chart row
+        // (a heading alone at the foot of a page, its chart on the next, reads as a gap).
+        if (y_ > top_ && y_ + std::max(px(35), px(12) + chartRowHeight(next)) > bottom_) newPage();
         y_ += px(2);
         text(b.text, reportFont(kHeadingPt, true), b.color, 0);
         break;
@@ -193,6 +195,18 @@ class PdfFlow {
       drawRow(b.rows[r], widths, false, h);
       y_ += h;
     }
+  }
+
+  double chartRowHeight(const Block* b) const {
+    if (!b || b->kind != Block::Kind::Charts || b->charts.empty()) return 0;
+    const int n = static_cast<int>(b->charts.size());
+    const double w = (width_ - (n - 1) * px(kChartGapMm)) / n;
+    double plotH = 0, captionH = 0;
+    for (const auto& c : b->charts) {
+      plotH = std::max(plotH, w * c.aspect);
+      captionH = std::max(captionH, WrappedText(c.caption, reportFont(8), w, device_).height());
+    }
+    return plotH + captionH + px(kCaptionGapMm);
   }
 
   void charts(const Block& b) {
@@ -311,7 +325,8 @@ PdfLayout writePdf(const Document& d, const QString& path) {
   {
     auto measureDevice = makeWriter(temp, d.title);
     PdfFlow measure(measureDevice.get(), nullptr, d.footer, 0);
-    for (const auto& b : d.blocks) measure.add(b);
+    for (std::size_t i = 0; i < d.blocks.size(); ++i)
+      measure.add(d.blocks[i], i + 1 < d.blocks.size() ? &d.blocks[i + 1] : nullptr);
     pages = measure.pages();
   }
   PdfLayout layout;
@@ -322,7 +337,8 @@ PdfLayout writePdf(const Document& d, const QString& path) {
       throw std::runtime_error(path.toStdString() + ": cannot write the PDF report");
     painter.setRenderHint(QPainter::Antialiasing);
     PdfFlow flow(writer.get(), &painter, d.footer, pages);
-    for (const auto& b : d.blocks) flow.add(b);
+    for (std::size_t i = 0; i < d.blocks.size(); ++i)
+      flow.add(d.blocks[i], i + 1 < d.blocks.size() ? &d.blocks[i + 1] : nullptr);
     flow.finish();
     painter.end();
     layout.pages = flow.pages();

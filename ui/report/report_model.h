@@ -82,7 +82,10 @@ struct ReportModel {
   std::string trainingMissingReason;
   std::string pathDescription;            ///< the wizard path taken; empty outside the wizard
   std::vector<PathSection> pathSections;  ///< shown after the verdict
-  std::string chosenMethod;               ///< heading correction chosen on validation blocks
+  /// Verify-only runs: "keep", "recalibrate", "undetermined" or "none" (the device's
+  /// calibration could not be read); the overall verdict of such a run. Empty otherwise.
+  std::string verificationVerdict;
+  std::string chosenMethod;  ///< heading correction chosen on validation blocks
   std::string choiceWhy;
   std::vector<std::string> choiceFailures;
   bool validationKnown = false, validationPassed = false, validationOverridden = false;

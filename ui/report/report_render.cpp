@@ -70,6 +70,18 @@ void identitySection(Document& d, const ReportModel& m) {
 
 void verdictSection(Document& d, const ReportModel& m) {
   d.blocks.push_back(headingBlock(T::tr("Verdict")));
+  if (!m.verificationVerdict.empty()) {
+    // Verify only fits nothing to keep: the verdict is that of the stored calibration.
+    const std::string& v = m.verificationVerdict;
+    const QString text = v == "keep"          ? T::tr("KEEP the calibration the device holds")
+                         : v == "recalibrate" ? T::tr("RECALIBRATE the device")
+                         : v == "undetermined"
+                             ? T::tr("CANNOT TELL from these samples")
+                             : T::tr("NONE: the device's calibration could not be read");
+    d.blocks.push_back(
+        paragraphBlock(T::tr("Overall: %1").arg(text), v == "keep" ? kPass : kFail, true));
+    return;  // the path line and the verification section below say what was compared
+  }
   const bool overall = overallPass(m);
   d.blocks.push_back(
       paragraphBlock(T::tr("Overall: %1").arg(overall ? T::tr("PASS") : T::tr("FAIL")),
@@ -361,6 +373,7 @@ void parameterSection(Document& d, const ReportModel& m) {
 }
 
 void methodSection(Document& d, const ReportModel& m) {
+  if (!m.calibration && !(m.heading && !m.chosenMethod.empty())) return;  // nothing was chosen
   d.blocks.push_back(headingBlock(T::tr("Method choice")));
   if (m.calibration) {
     const auto& f = m.calibration->fit;

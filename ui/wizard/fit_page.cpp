@@ -13,6 +13,7 @@
 
 #include "ui/point_cloud_view.h"
 #include "ui/time_chart.h"
+#include "ui/wizard/figure_table.h"
 #include "ui/wizard/pages.h"
 #include "ui/worker_priority.h"
 
@@ -40,9 +41,7 @@ FitPage::FitPage(WizardState& state)
   report_->setFont(QFont(QStringLiteral("monospace"), 8));
   models_->setHorizontalHeaderLabels(
       {tr("model"), tr("held-out RMS (uT)"), tr("train RMS (uT)"), tr("chosen")});
-  models_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  models_->verticalHeader()->hide();
-  models_->verticalHeader()->setDefaultSectionSize(24);
+  setUpFigureTable(models_, false);
   verdict_->setWordWrap(true);
   verdict_->setTextFormat(Qt::RichText);
   busy_->setRange(0, 0);
@@ -146,8 +145,7 @@ void FitPage::finished() {
           qobject_cast<QtCharts::QValueAxis*>(residuals_->chart()->axes(Qt::Horizontal).value(0)))
     x->setTickCount(intervals + 1);
   models_->setRowCount(static_cast<int>(r.candidates.size()));
-  models_->setFixedHeight(models_->horizontalHeader()->sizeHint().height() +
-                          24 * models_->rowCount() + 2 * models_->frameWidth() + 2);
+  fitFigureTableToRows(models_);
   for (int i = 0; i < models_->rowCount(); ++i) {
     const auto& c = r.candidates[static_cast<std::size_t>(i)];
     models_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(toString(c.model))));

@@ -8,6 +8,7 @@
 #include <QtConcurrent>
 #include <limits>
 
+#include "ui/wizard/figure_table.h"
 #include "ui/wizard/pages.h"
 #include "ui/worker_priority.h"
 
@@ -45,13 +46,7 @@ MagValidatePage::MagValidatePage(WizardState& state)
       {tr("|B| spread, held-out (std / mean)"), tr("residual about the sphere, held-out RMS"),
        tr("heading error, level, RMS (predicted)"), tr("heading noise of one reading (held-out)"),
        tr("coverage of the sphere (all samples)"), tr("samples (training / held-out)")});
-  figures_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  figures_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  figures_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  figures_->verticalHeader()->setDefaultSectionSize(24);
-  figures_->setFixedHeight(figures_->horizontalHeader()->sizeHint().height() + 6 * 24 +
-                           2 * figures_->frameWidth() + 4);
+  setUpFigureTable(figures_, true);
   auto* note =
       new QLabel(tr("The heading pages are skipped on this path: with no reference heading, no "
                     "heading correction can be trained or judged. The heading figures here are "

@@ -17,6 +17,7 @@
 #include "core/evaluation/method_choice.h"
 #include "core/heading/angles.h"
 #include "ui/time_chart.h"
+#include "ui/wizard/figure_table.h"
 #include "ui/wizard/pages.h"
 
 namespace magcal::ui {
@@ -96,34 +97,17 @@ ValidatePage::ValidatePage(WizardState& state)
   summary_->setHorizontalHeaderLabels({tr("method"), tr("validation RMS\n(chooses)"),
                                        tr("test RMS\n(judges)"), tr("test max\n|error|"),
                                        tr("chosen")});
-  summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  summary_->verticalHeader()->hide();
-  // A scroll bar would eat the fixed height at small window sizes; columns shrink instead.
-  summary_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  summary_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  summary_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  summary_->verticalHeader()->setDefaultSectionSize(24);
   // Two-line headers: their height is set, not left to a size hint taken before the page shows.
   const int header = 2 * fontMetrics().lineSpacing() + 10;
-  summary_->horizontalHeader()->setFixedHeight(header);
-  summary_->setFixedHeight(header + 3 * 24 + 2 * summary_->frameWidth() + 2);
+  setUpFigureTable(summary_, false, kFigureRowHeight, header);
 
   QStringList head{tr("heading\n(deg)"), tr("N\n(blocks)")};
   for (const char* m : kMethods)
     for (const QString& f : {tr("mean"), tr("RMS"), tr("max")})
       head << shortLabel(m) + QLatin1Char('\n') + f;
   bins_->setHorizontalHeaderLabels(head);
-  bins_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  bins_->verticalHeader()->hide();
-  bins_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  bins_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  bins_->verticalHeader()->setMinimumSectionSize(18);
-  bins_->verticalHeader()->setDefaultSectionSize(21);
-  bins_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  bins_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  bins_->horizontalHeader()->setFixedHeight(header);
-  bins_->setFixedHeight(header + 12 * 21 + 2 * bins_->frameWidth() + 2);
+  constexpr int kBinRowHeight = 21;  // 12 bins of 30 deg: a little tighter than other tables
+  setUpFigureTable(bins_, false, kBinRowHeight, header);
 
   auto* limits = new QFormLayout;
   limits->addRow(tr("Limit, RMS of 1 s block means"), rmsLimit_);

@@ -8,6 +8,7 @@
 
 #include "ui/device_link.h"
 #include "ui/device_session.h"
+#include "ui/wizard/figure_table.h"
 #include "ui/wizard/pages.h"
 #include "ui/worker_priority.h"
 
@@ -52,13 +53,7 @@ VerifyPage::VerifyPage(WizardState& state)
                                      tr("residual on these samples, RMS"),
                                      tr("heading difference, level, RMS"),
                                      tr("predicted heading error (1 sigma)"), tr("samples")});
-  figures_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  figures_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  figures_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  figures_->verticalHeader()->setDefaultSectionSize(24);
-  figures_->setFixedHeight(figures_->horizontalHeader()->sizeHint().height() + 6 * 24 +
-                           2 * figures_->frameWidth() + 4);
+  setUpFigureTable(figures_, true);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(busy_);
   layout->addWidget(verdict_);

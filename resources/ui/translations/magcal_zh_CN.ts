@@ -2312,6 +2312,22 @@
         <source>the calibration holds no heading-correction network</source>
         <translation>该校准不含航向校正网络</translation>
     </message>
+    <message>
+        <source>KEEP the calibration the device holds</source>
+        <translation>保留设备中的校准</translation>
+    </message>
+    <message>
+        <source>RECALIBRATE the device</source>
+        <translation>需要重新校准设备</translation>
+    </message>
+    <message>
+        <source>CANNOT TELL from these samples</source>
+        <translation>无法根据这些样本判断</translation>
+    </message>
+    <message>
+        <source>NONE: the device&apos;s calibration could not be read</source>
+        <translation>无：无法读取设备中的校准</translation>
+    </message>
 </context>
 <context>
     <name>magcal::report::CoreMessages</name>
