@@ -30,6 +30,13 @@ struct SessionDevice {
   }
 };
 
+/// One epoch of the heading network's training, as the report's loss chart draws it.
+struct TrainingLossPoint {
+  int epoch = 0;
+  double train = 0;
+  double validation = 0;  ///< on the early-stopping blocks; NaN when there were none
+};
+
 struct SessionFile {
   std::string createdUtc;  ///< ISO 8601
   std::string software = "magcal-workstation 0.1.0";
@@ -44,6 +51,8 @@ struct SessionFile {
   std::optional<CalibrationFile> calibration;  ///< the fit, with the heading model if trained
   std::string chosenMethod;                    ///< heading correction chosen on validation
   bool validationPassed = false, validationOverridden = false;
+  /// The heading network's loss per epoch ("training_loss"; absent in older sessions).
+  std::vector<TrainingLossPoint> trainingLoss;
 };
 
 [[nodiscard]] nlohmann::json toJson(const SessionFile& session);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/io/calibration_file.h"
+#include "core/io/session_file.h"
 
 namespace magcal::report {
 
@@ -37,6 +38,11 @@ struct HeadingSection {
   std::size_t samples = 0;
   double timeOffsetS = 0;
 };
+
+/// The heading-correction network's loss after one training epoch (relative MSE: the correction's
+/// mean squared error over the uncorrected one, so 1 means no better than no correction).
+/// One epoch of the network's training (the session file stores the same points).
+using TrainingLossPoint = io::TrainingLossPoint;
 
 struct WriteBackTrace {
   bool attempted = false;
@@ -68,9 +74,16 @@ struct ReportModel {
   /// Why there is no heading comparison (no reference connected, verify-only run, ...); filled by
   /// whoever knows, shown instead of the heading section.
   std::string headingSkippedReason;
+  /// The network's training curve; empty when no network was trained, and then
+  /// trainingMissingReason says why in one sentence (English; translated by the renderer).
+  std::vector<TrainingLossPoint> trainingLoss;
+  std::string trainingMissingReason;
   std::string pathDescription;            ///< the wizard path taken; empty outside the wizard
   std::vector<PathSection> pathSections;  ///< shown after the verdict
-  std::string chosenMethod;               ///< heading correction chosen on validation blocks
+  /// Verify-only runs: "keep", "recalibrate", "undetermined" or "none" (the device's
+  /// calibration could not be read); the overall verdict of such a run. Empty otherwise.
+  std::string verificationVerdict;
+  std::string chosenMethod;  ///< heading correction chosen on validation blocks
   std::string choiceWhy;
   std::vector<std::string> choiceFailures;
   bool validationKnown = false, validationPassed = false, validationOverridden = false;

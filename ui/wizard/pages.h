@@ -170,6 +170,7 @@ class TrainPage : public QWizardPage {
   void finished();
   WizardState& s_;
   TimeChart* loss_;
+  std::shared_ptr<std::vector<neural::TrainProgress>> lossHistory_;
   QTableWidget* table_;
   QLabel* status_;
   QProgressBar* progress_;
@@ -289,6 +290,8 @@ class FinishPage : public QWizardPage {
   QLineEdit* location_;
   QLabel* summary_;
   QLabel* saved_;
+  QPushButton* save_;
+  QPushButton* export_;  ///< the calibration for an autopilot, a firmware or MATLAB
 };
 
 }  // namespace magcal::ui
