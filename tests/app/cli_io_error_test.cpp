@@ -12,6 +12,7 @@
 #include "cli_test_support.h"
 #include "device_e2e_support.h"
 #include "full_disk_support.h"
+#include "tests/support/under_sanitizer.h"
 
 namespace fs = std::filesystem;
 using magcal::test::contains;
@@ -27,17 +28,7 @@ namespace {
 
 // The shim cannot go before a sanitizer's runtime (ASan insists on being first in the library
 // list, TSan intercepts write itself): these cases run in the ordinary tree only.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kUnderSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kUnderSanitizer = true;
-#else
-constexpr bool kUnderSanitizer = false;
-#endif
-#else
-constexpr bool kUnderSanitizer = false;
-#endif
+using magcal::test::kUnderSanitizer;
 
 /// The environment prefix that makes writes to paths containing `pattern` fail with EIO once
 /// `budget` bytes went to them (`fsync`: their fsync fails instead, every write succeeding).

@@ -12,6 +12,7 @@
 #include "device/stream/pre_connect_gaps.h"
 #include "device/stream/stream_reader.h"
 #include "device/transport/open_transport.h"
+#include "tests/support/under_sanitizer.h"
 
 using namespace magcal;
 using namespace magcal::device;
@@ -113,20 +114,28 @@ TEST(DeviceStreamBacklog, ConnectingToAStreamingPtyDeviceCountsNoLoss) {
   ASSERT_GT(samples.size(), 500u);
   // Where the counter jumped, and how long after the first byte the first fresh frame came
   // (the figure behind PreConnectGapOptions::windowS).
-  std::uint64_t jump = 0;
+  std::uint64_t jump = 0, missing = 0;
   double freshAfter = 0;
   for (std::size_t i = 1; i < samples.size(); ++i) {
     const std::uint64_t step = *samples[i].counter - *samples[i - 1].counter;
+    missing += step - 1;
     if (step > jump) {
       jump = step;
       freshAfter = samples[i].hostTime - samples.front().hostTime;
     }
   }
+  const std::uint64_t missingAfterConnect = missing - (jump - 1);
   std::printf("backlog: counter jump %llu, first fresh frame %.3f s after the first byte; %s\n",
               static_cast<unsigned long long>(jump), freshAfter, summary(st).c_str());
-  EXPECT_GT(jump, 200u);         // frames were dropped before the connection...
-  EXPECT_EQ(st.lostFrames, 0u);  // ...and are not reported as lost
-  EXPECT_EQ(st.counterGaps, 0u);
-  EXPECT_EQ(st.preConnectFrames, jump - 1);
+  EXPECT_GT(jump, 200u);                     // frames were dropped before the connection...
+  EXPECT_EQ(st.preConnectFrames, jump - 1);  // ...and are counted as history, not as lost
+  // Every frame missing after the connect is counted as lost. Under a sanitizer's slowdown on a
+  // loaded machine the 1 kHz device can overflow again after the connect (real loss: TSan saw
+  // 67 frames once); elsewhere the reader keeps up and there is none.
+  EXPECT_EQ(st.lostFrames, missingAfterConnect);
+  if (!magcal::test::kUnderSanitizer) {
+    EXPECT_EQ(st.lostFrames, 0u);
+    EXPECT_EQ(st.counterGaps, 0u);
+  }
   EXPECT_LT(freshAfter, PreConnectGapOptions{}.windowS);
 }
