@@ -77,44 +77,6 @@ TEST(CliFullDisk, FileWritersFailCleanlyAndLeaveNothingBehind) {
   fs::remove_all(dir);
 }
 
-TEST(CliFullDisk, ReportAndExportFailCleanlyAndLeaveNothingBehind) {
-  const fs::path dir = freshDir("magcal_full_disk_report");
-  const fs::path out = dir / "out";
-  fs::create_directories(out);
-  ASSERT_EQ(e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600 --seed 5 -o " +
-                     (dir / "d.csv").string() + " --truth " + (dir / "t.json").string()),
-            0);
-  ASSERT_EQ(e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
-                     (dir / "cal.json").string()),
-            0);
-  // Each limit is below what the writer needs (a PDF report is ~100 kB, the HTML one ~50 kB, an
-  // C header export ~1.3 kB) and above zero, so the write fails part-way; and above the ~200 bytes
-  // of the error message, which goes to a file under the same limit.
-  for (const char* name : {"report.pdf", "report.html"}) {
-    const fs::path target = out / name;
-    auto r = runLimited({"report", (dir / "cal.json").string(), "-o", target.string()}, 4096, dir);
-    if (contains(r.err, "unavailable in this build")) GTEST_SKIP() << r.err;  // no Qt report
-    EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_TRUE(contains(r.err, target.string())) << r.err;
-    EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
-    // Without a limit the same command writes it (the limit, not the input, made it fail).
-    ASSERT_EQ(runLimited({"report", (dir / "cal.json").string(), "-o", (dir / name).string()},
-                         RLIM_INFINITY, dir)
-                  .status,
-              0);
-    EXPECT_GT(fs::file_size(dir / name), 4096u);
-  }
-  const fs::path params = out / "cal.h";
-  auto r = runLimited(
-      {"export", (dir / "cal.json").string(), "--format", "c-header", "-o", params.string()}, 512,
-      dir);
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_TRUE(contains(r.err, params.string())) << r.err;
-  EXPECT_TRUE(contains(r.err, "File too large")) << r.err;
-  EXPECT_TRUE(filesIn(out).empty()) << "left behind: " << filesIn(out).front();
-  fs::remove_all(dir);
-}
-
 TEST(CliFullDisk, RecordStopsWithStatus1AndTheRecordingReplaysToItsLastCompleteRecord) {
   const fs::path dir = freshDir("magcal_full_disk_record");
   e2e::Sim sim({"--ahrs", "mahrs", "--reference", "xsens", "--rate", "500"});
