@@ -124,16 +124,15 @@ TEST(DeviceStreamBacklog, ConnectingToAStreamingPtyDeviceCountsNoLoss) {
       freshAfter = samples[i].hostTime - samples.front().hostTime;
     }
   }
-  const std::uint64_t missingAfterConnect = missing - (jump - 1);
   std::printf("backlog: counter jump %llu, first fresh frame %.3f s after the first byte; %s\n",
               static_cast<unsigned long long>(jump), freshAfter, summary(st).c_str());
-  EXPECT_GT(jump, 200u);                     // frames were dropped before the connection...
-  EXPECT_EQ(st.preConnectFrames, jump - 1);  // ...and are counted as history, not as lost
-  // Every frame missing after the connect is counted as lost. Under a sanitizer's slowdown on a
-  // loaded machine the 1 kHz device can overflow again after the connect (real loss: TSan saw
-  // 67 frames once); elsewhere the reader keeps up and there is none.
-  EXPECT_EQ(st.lostFrames, missingAfterConnect);
-  if (!magcal::test::kUnderSanitizer) {
+  EXPECT_GT(jump, 200u);  // frames were dropped before the connection...
+  // Every missing frame is counted once, as history or as lost. Under a sanitizer's slowdown on a
+  // loaded machine the 1 kHz device can overflow again after the connect (real loss: TSan saw a
+  // second gap of 67 frames, and one of 352 inside the connect window, which counts as history).
+  EXPECT_EQ(st.preConnectFrames + st.lostFrames, missing);
+  if (!magcal::test::kUnderSanitizer) {  // elsewhere the reader keeps up: one gap, the backlog
+    EXPECT_EQ(st.preConnectFrames, jump - 1);  // ...counted as history, not as lost
     EXPECT_EQ(st.lostFrames, 0u);
     EXPECT_EQ(st.counterGaps, 0u);
   }
