@@ -18,8 +18,9 @@ constexpr std::uint32_t kMaxRecordLength = 1u << 24;
 /// Latest host time a record may carry (one year of recording, in seconds).
 constexpr double kMaxRecordHostTime = 365.0 * 24 * 3600;
 // How far before the origin a record of an older recorder may be stamped and still play (at the
-// origin): two ports' readers stamp independently; 1 s is far beyond the ~1 ms seen.
-constexpr double kMaxEarlyRecordS = 1.0;
+// origin): two ports' readers stamp independently, and the earliest seen was 1.2 ms early
+// (cli_full_disk_test); 0.1 s leaves room for a loaded machine and still refuses real damage.
+constexpr double kMaxEarlyRecordS = 0.1;
 
 struct RecordedPort {
   std::string name;      ///< port as given, e.g. /dev/pts/5

@@ -46,6 +46,11 @@ std::string firstRecord(double hostTime) {
 
 TEST(RecordingReader, ReadsAPlausibleHostTime) { EXPECT_EQ(firstRecord(1.5), "read 1.500000"); }
 
+// Older recorders could stamp a second port's record ~1 ms before the origin: it plays there.
+TEST(RecordingReader, PlaysARecordStampedJustBeforeTheOriginAtTheOrigin) {
+  EXPECT_EQ(firstRecord(-0.0012), "read 0.000000");
+}
+
 TEST(RecordingReader, RefusesHostTimesReplayCannotWaitFor) {
   for (double t : {std::nan(""), -1.0, 1e300, std::numeric_limits<double>::infinity()}) {
     const std::string why = firstRecord(t);
