@@ -287,7 +287,8 @@ TEST(BroadTrials, OneSigmaBandCoverage) {
   for (const auto& [f, segments] : magnets)
     for (bool imu : {false, true}) {
       // Against the magnet-free control: the change from the control's raw figure.
-      const MagnetSegments& s = segments; // a plain reference: lambdas cannot capture bindings in C++17
+      const MagnetSegments& s =
+          segments;  // a plain reference: lambdas cannot capture bindings in C++17
       const Recording r = load(f);
       const auto segment = [&](std::size_t i) {
         return r.rec.time[i] >= s.from && r.rec.time[i] <= s.to;
@@ -493,7 +494,9 @@ TEST(BroadTrials, DISABLED_Uniformity) {
   }
   const std::pair<const char*, MagnetSegments> magnets[] = {
       {k32, {40, 89, 101, 125}}, {k33, {47, 93, 102, 130}}, {k34, {51, 96, 102, 128}}};
-  for (const auto& [f, s] : magnets) {
+  for (const auto& [f, segments] : magnets) {
+    const MagnetSegments& s =
+        segments;  // a plain reference: lambdas cannot capture bindings (C++17)
     const Recording r = load(f);
     const auto segment = [&](std::size_t i) {
       return r.rec.time[i] >= s.from && r.rec.time[i] <= s.to;
