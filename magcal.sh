@@ -76,6 +76,12 @@ SANITIZE_TSAN_TESTS=(device_stream_test device_transport_pty_test device_transpo
   device_recorder_full_disk_test core_neural_mlp_test cli_stream_e2e_test cli_stream_record_test
   cli_writecal_e2e_test)
 
+# Cases left out of the ASan run: they repeat, many times over, code that other cases run under
+# ASan too, and take longer than MAGCAL_SANITIZE_TEST_TIMEOUT there. FamilyBar trains and judges
+# all 9 members on 3 seeds (40 s in the release tree, over 300 s under ASan at load 3); each member's
+# own case (Members/Family.*, about 40 s under ASan) stays in.
+SANITIZE_ASAN_SKIP='^core_evaluation_family_test[.]FamilyBar[.]'
+
 # The ASan tree is built by clang and holds the libFuzzer targets too (one cold build for both);
 # the TSan tree by gcc.
 sanitize_configure() { # dir kind
@@ -98,7 +104,7 @@ cmd_sanitize() {
   log "AddressSanitizer + UndefinedBehaviorSanitizer: $asan"
   sanitize_configure "$asan" address
   cmake --build "$asan" -j "$(nproc)"
-  ctest --test-dir "$asan" -L "^sanitize$" --output-on-failure -j 2
+  ctest --test-dir "$asan" -L "^sanitize$" -E "$SANITIZE_ASAN_SKIP" --output-on-failure -j 2
   log "ThreadSanitizer (threaded tests only): $tsan"
   sanitize_configure "$tsan" thread
   cmake --build "$tsan" -j "$(nproc)" --target magcal magcal-sim "${SANITIZE_TSAN_TESTS[@]}"
