@@ -210,19 +210,22 @@ void expectPreviousFilesKept(const fs::path& dir, const std::vector<std::string>
   for (const auto& name : names) EXPECT_EQ(slurp(dir / name), "previous " + name);
 }
 
+/// Simulates a tumble and fits it: dir/cal.json, the input of the export and report cases.
+bool writeFittedCalibration(const fs::path& dir) {
+  return e2e::run(e2e::bin("magcal") +
+                  " simulate --scenario tumble --samples 600 --seed 5 --truth " +
+                  (dir / "t.json").string() + " -o " + (dir / "d.csv").string()) == 0 &&
+         e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
+                  (dir / "cal.json").string()) == 0;
+}
+
 }  // namespace
 
 TEST(CliFullDisk, ExportAttitudeAndReportKeepThePreviousFile) {
   const fs::path dir = freshDir("magcal_full_disk_export");
   const fs::path out = dir / "out";
   fs::create_directories(out);
-  ASSERT_EQ(
-      e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600 --seed 5 --truth " +
-               (dir / "t.json").string() + " -o " + (dir / "d.csv").string()),
-      0);
-  ASSERT_EQ(e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
-                     (dir / "cal.json").string()),
-            0);
+  ASSERT_TRUE(writeFittedCalibration(dir));
   const rlim_t limit = 16;  // below every output (the smallest, the EEPROM image, is 68 bytes)
   std::vector<std::string> previous;
   auto expectFailure = [&](const std::vector<std::string>& args, const std::string& name) {
@@ -252,13 +255,7 @@ TEST(CliFullDisk, ReportKeepsThePreviousFile) {
   const fs::path dir = freshDir("magcal_full_disk_report");
   const fs::path out = dir / "out";
   fs::create_directories(out);
-  ASSERT_EQ(
-      e2e::run(e2e::bin("magcal") + " simulate --scenario tumble --samples 600 --seed 5 --truth " +
-               (dir / "t.json").string() + " -o " + (dir / "d.csv").string()),
-      0);
-  ASSERT_EQ(e2e::run(e2e::bin("magcal") + " fit " + (dir / "d.csv").string() + " -o " +
-                     (dir / "cal.json").string()),
-            0);
+  ASSERT_TRUE(writeFittedCalibration(dir));
   const Limited probe = runLimited(
       {"report", (dir / "cal.json").string(), "-o", (dir / "probe.pdf").string()}, RLIM_INFINITY);
   if (probe.status != 0) {
