@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <chrono>
 #include <random>
 
 #include "core/calibration/coverage.h"
@@ -153,5 +154,53 @@ BENCHMARK(BM_RenderOrbitWithout)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
+
+}  // namespace
+
+namespace {
+
+// Live mode's 3-D view while the cloud first grows: 10 new samples per frame (100 Hz at the
+// dashboard's 10 Hz frame clock), on a random walk over the sphere as a hand turns the unit, from
+// an empty scene to 3000 samples. The longest frame is what a person sees as a hitch: with
+// vtkCubeAxesActor it was a frame that rebuilt the axes' labels as the bounds moved, 45-180 ms
+// (ui/box_axes.h replaced it; ui/axes_grid.h keeps the box from moving every frame).
+void BM_GrowingCloudFrames(benchmark::State& state) {
+  const Calibration c = truth();
+  const Eigen::Matrix3d inv = c.softIron.inverse();
+  for (auto _ : state) {
+    vtkSmartPointer<vtkRenderWindow> window =
+        vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
+    window->SetOffScreenRendering(1);
+    window->SetSize(900, 700);
+    PointCloudScene scene;
+    scene.attach(window);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> turn(0.0, 0.03);
+    Eigen::Vector3d u = Eigen::Vector3d::UnitX();
+    double longestMs = 0, totalMs = 0;
+    constexpr int kFrames = 300, kPerFrame = 10;
+    for (int f = 0; f < kFrames; ++f) {
+      std::vector<Eigen::Vector3d> batch(kPerFrame);
+      for (auto& p : batch) {
+        u = (u + Eigen::Vector3d(turn(rng), turn(rng), turn(rng))).normalized();
+        p = inv * (c.fieldStrength * u) + c.hardIron;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      scene.appendRaw(batch.data(), batch.size());
+      scene.setCurrent(batch.back());
+      scene.prepareFrame();
+      window->Render();
+      vtkOpenGLRenderWindow::SafeDownCast(window)->WaitForCompletion();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      if (f > 0) longestMs = std::max(longestMs, ms);  // the first frame builds the GL context
+      totalMs += ms;
+    }
+    state.counters["longest_frame_ms"] = longestMs;
+    state.counters["mean_frame_ms"] = totalMs / kFrames;
+  }
+}
+BENCHMARK(BM_GrowingCloudFrames)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCubeAxesActor.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -26,6 +25,8 @@
 #include <unordered_set>
 
 #include "core/calibration/coverage.h"
+#include "ui/axes_grid.h"
+#include "ui/box_axes.h"
 
 namespace magcal::ui {
 
@@ -132,9 +133,8 @@ struct PointCloudScene::Internals {
   vtkNew<vtkSphereSource> currentSource;
   vtkNew<vtkPolyDataMapper> currentMapper;
   vtkNew<vtkActor> current;
-  vtkNew<vtkCubeAxesActor> axes;
-  vtkNew<vtkTextActor>
-      unitNote;  // the cube axes' 3-D titles get lost in small views; this does not
+  BoxAxes axes{renderer};
+  vtkNew<vtkTextActor> unitNote;  // the axes' titles get lost in small views; this does not
   // Kept to recompute the calibrated cloud when the calibration changes. Bounded for long live
   // sessions (an hour at 100 Hz is 360 000 samples): past kMaxRawValues every second value is
   // dropped, so the kept ones still span the whole session at half the density. The calibrated
@@ -144,8 +144,9 @@ struct PointCloudScene::Internals {
   std::size_t appended = 0;  // every sample appended since clear(), kept or dropped
   std::optional<Calibration> calibration;
   bool cameraPlaced = false;
+  bool cameraOriented = false;  // looking from the default direction once since clear()
   bool showCalibrated = false;  // raw cloud + ellipsoid, or calibrated cloud on its sphere
-  double placedExtent = 0;      // size of the scene when the camera was last fitted to it
+  Bounds placedBox{};           // the axes' box when the camera was last fitted to it
 };
 
 PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
@@ -185,24 +186,6 @@ PointCloudScene::PointCloudScene() : d_(std::make_unique<Internals>()) {
   d_->current->SetVisibility(false);
   d_->renderer->AddActor(d_->current);
 
-  d_->axes->SetCamera(d_->renderer->GetActiveCamera());
-  d_->axes->SetFlyModeToStaticTriad();
-  d_->axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
-  d_->axes->DrawXGridlinesOn();
-  d_->axes->DrawYGridlinesOn();
-  d_->axes->DrawZGridlinesOn();
-  // VTK hides titles and labels it judges far or seen edge-on; the unit in the titles must show.
-  d_->axes->SetEnableDistanceLOD(0);
-  d_->axes->SetEnableViewAngleLOD(0);
-  d_->axes->SetScreenSize(12.0);
-  for (int i = 0; i < 3; ++i) {
-    d_->axes->GetTitleTextProperty(i)->SetColor(0.1, 0.1, 0.1);
-    d_->axes->GetLabelTextProperty(i)->SetColor(0.2, 0.2, 0.2);
-  }
-  d_->axes->GetXAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
-  d_->axes->GetYAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
-  d_->axes->GetZAxesLinesProperty()->SetColor(0.3, 0.3, 0.3);
-  d_->renderer->AddActor(d_->axes);
   d_->unitNote->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   d_->unitNote->SetPosition(0.98, 0.02);
   d_->unitNote->GetTextProperty()->SetJustificationToRight();
@@ -249,7 +232,7 @@ void PointCloudScene::clear() {
   d_->appended = 0;
   d_->raw.reset();
   d_->calibrated.reset();
-  d_->cameraPlaced = false;
+  d_->cameraPlaced = d_->cameraOriented = false;
 }
 
 void PointCloudScene::setCalibration(const std::optional<Calibration>& calibration) {
@@ -305,9 +288,7 @@ void PointCloudScene::setCurrent(const std::optional<Eigen::Vector3d>& raw) {
 }
 
 void PointCloudScene::setUnit(const std::string& unit) {
-  d_->axes->SetXTitle(("X (" + unit + ")").c_str());
-  d_->axes->SetYTitle(("Y (" + unit + ")").c_str());
-  d_->axes->SetZTitle(("Z (" + unit + ")").c_str());
+  d_->axes.setUnit(unit);
   d_->unitNote->SetInput(("x, y, z in " + unit).c_str());
 }
 
@@ -329,7 +310,7 @@ void PointCloudScene::setShowCalibrated(bool show) {
   d_->cameraPlaced = false;
 }
 
-void PointCloudScene::resetCamera() { d_->cameraPlaced = false; }
+void PointCloudScene::resetCamera() { d_->cameraPlaced = d_->cameraOriented = false; }
 
 std::size_t PointCloudScene::pointCount() const { return d_->appended; }
 
@@ -342,23 +323,40 @@ void PointCloudScene::prepareFrame() {
   d_->raw.uploadIfGrown();
   d_->calibrated.uploadIfGrown();
   // Axes span what is shown: the cloud and the spheres, so units and scale are always readable.
+  // On a grid, not the exact bounds: the box and its labels move only when the cloud crosses a
+  // grid line (axes_grid.h).
   double bounds[6];
   d_->renderer->ComputeVisiblePropBounds(bounds);
-  if (bounds[0] <= bounds[1]) d_->axes->SetBounds(bounds);
-  // Refit the camera while the cloud is still growing much, then leave the user's view alone.
-  const double extent =
-      std::max({bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]});
-  if (d_->cameraPlaced && extent > 1.5 * d_->placedExtent) d_->cameraPlaced = false;
+  if (!(bounds[0] <= bounds[1])) return;
+  Bounds box =
+      snappedAxesBounds({bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]});
+  d_->axes.setBounds(box);
+  // Refit the camera whenever the box grew out of the one it was fitted to (a few times while the
+  // cloud first grows, on the grid), then leave the user's view alone.
+  const bool grewOut = box[0] < d_->placedBox[0] || box[1] > d_->placedBox[1] ||
+                       box[2] < d_->placedBox[2] || box[3] > d_->placedBox[3] ||
+                       box[4] < d_->placedBox[4] || box[5] > d_->placedBox[5];
+  if (d_->cameraPlaced && grewOut) d_->cameraPlaced = false;
   if (!d_->cameraPlaced &&
       (d_->raw.points->GetNumberOfPoints() > 20 || d_->coverage->GetVisibility())) {
-    d_->renderer->ResetCamera();
-    d_->renderer->GetActiveCamera()->Elevation(20);
-    d_->renderer->GetActiveCamera()->Azimuth(30);
-    d_->renderer->ResetCamera();
+    vtkCamera* camera = d_->renderer->GetActiveCamera();
+    if (!d_->cameraOriented) {
+      // From the default direction once; a refit as the cloud grows keeps the direction (turning
+      // by 20 and 30 deg on every refit had left the view looking along an axis).
+      camera->SetFocalPoint(0, 0, 0);
+      camera->SetPosition(0, 0, 1);
+      camera->SetViewUp(0, 1, 0);
+      camera->Elevation(20);
+      camera->Azimuth(30);
+      camera->OrthogonalizeViewUp();
+      d_->cameraOriented = true;
+    }
+    d_->renderer->ResetCamera(box.data());  // the box too, so its labels are in view
     d_->cameraPlaced = true;
-    d_->placedExtent = extent;
+    d_->placedBox = box;
   }
   d_->current->SetScale(std::max(1e-3, 0.02 * (bounds[1] - bounds[0])));
+  d_->axes.followCamera(d_->renderer);
 }
 
 }  // namespace magcal::ui

@@ -1,5 +1,7 @@
 #include "ui_test_support.h"
 
+#include <QScreen>
+
 #include <QDir>
 #include <QSet>
 #include <QStandardPaths>
@@ -19,7 +21,17 @@ QString outputDir() {
 
 QString saveScreenshot(QWidget* widget, const QString& name) {
   const QString path = outputDir() + QLatin1Char('/') + name + QStringLiteral(".png");
-  widget->grab().save(path);
+  // From the X server, as a person sees it: QWidget::grab() leaves the 3-D views empty, since VTK
+  // draws them into native child windows that Qt's own painting does not include.
+  QPixmap shot;
+  QWidget* top = widget->window();
+  if (QScreen* screen = top->screen(); screen && top->isVisible()) {
+    const QPoint origin = widget->mapTo(top, QPoint(0, 0));
+    shot =
+        screen->grabWindow(top->winId(), origin.x(), origin.y(), widget->width(), widget->height());
+  }
+  if (shot.isNull()) shot = widget->grab();
+  shot.save(path);
   return path;
 }
 
