@@ -103,14 +103,6 @@ void BoxAxes::setUnit(const std::string& unit) {
         unit.empty() ? kNames[a] : (std::string(kNames[a]) + " (" + unit + ")").c_str());
 }
 
-const Bounds& BoxAxes::bounds() const { return d_->bounds; }
-
-std::string BoxAxes::endLabel(int axis, int end) const {
-  const char* text =
-      d_->ends[static_cast<std::size_t>(axis)][static_cast<std::size_t>(end)]->GetInput();
-  return text ? text : "";
-}
-
 void BoxAxes::followCamera(vtkRenderer* renderer) {
   const Bounds& b = d_->bounds;
   if (!(b[1] > b[0])) return;

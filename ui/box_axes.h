@@ -27,10 +27,6 @@ class BoxAxes {
   /// Labels the edges at the box corner lowest on screen in `renderer`'s current view; call before
   /// each render (cheap: the labels move only when that corner changes).
   void followCamera(vtkRenderer* renderer);
-  /// The box as last set (all zero before the first setBounds).
-  [[nodiscard]] const Bounds& bounds() const;
-  /// The text of an end label, for tests: axis 0-2, end 0 (minimum) or 1 (maximum).
-  [[nodiscard]] std::string endLabel(int axis, int end) const;
 
  private:
   void placeLabels();
