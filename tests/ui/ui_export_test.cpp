@@ -79,22 +79,6 @@ void typeIntoFileDialog(QFileDialog* dialog, const QString& path) {
     if (box->buttonRole(b) == QDialogButtonBox::AcceptRole) QTest::mouseClick(b, Qt::LeftButton);
 }
 
-void clickMenu(QMainWindow& window, const QString& menuText, const QString& actionText) {
-  QMenuBar* bar = window.menuBar();
-  QAction* menuAction = nullptr;
-  for (QAction* a : bar->actions())
-    if (a->text().remove(QLatin1Char('&')) == menuText) menuAction = a;
-  QVERIFY2(menuAction, qPrintable(menuText));
-  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
-  QMenu* menu = menuAction->menu();
-  QTRY_VERIFY(menu->isVisible());
-  QAction* item = nullptr;
-  for (QAction* a : menu->actions())
-    if (a->text().remove(QLatin1Char('&')) == actionText) item = a;
-  QVERIFY2(item && item->isEnabled(), qPrintable(actionText));
-  QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(item).center());
-}
-
 // Opens the combo box's list, points at the entry and takes it with Enter (the list ignores a
 // click released right after it opened, as a person's first click would be).
 void chooseInCombo(QComboBox* combo, const QString& text) {
@@ -165,7 +149,7 @@ class ExportTest : public QObject {
 
     onNextModal<QFileDialog>(
         [this](QFileDialog* d) { typeIntoFileDialog(d, dir_.filePath("cal.json")); });
-    clickMenu(window, QStringLiteral("File"), QStringLiteral("Open calibration..."));
+    magcal::test::clickMenu(window, QStringLiteral("File"), QStringLiteral("Open calibration..."));
     QTRY_VERIFY(window.exportAction()->isEnabled());
 
     const std::vector<Case> cases = {
@@ -200,7 +184,8 @@ class ExportTest : public QObject {
                           Qt::LeftButton);
         stopWaiting(waiting);
       });
-      clickMenu(window, QStringLiteral("File"), QStringLiteral("Export calibration..."));
+      magcal::test::clickMenu(window, QStringLiteral("File"),
+                              QStringLiteral("Export calibration..."));
       QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(target), kModalTimeoutMs);
       QTRY_VERIFY(!QApplication::activeModalWidget());
       QCOMPARE(*chosen, c.format);
@@ -223,7 +208,7 @@ class ExportTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     onNextModal<QFileDialog>(
         [this](QFileDialog* d) { typeIntoFileDialog(d, dir_.filePath("cal.json")); });
-    clickMenu(window, QStringLiteral("File"), QStringLiteral("Open calibration..."));
+    magcal::test::clickMenu(window, QStringLiteral("File"), QStringLiteral("Open calibration..."));
     QTRY_VERIFY(window.exportAction()->isEnabled());
     const QString target = dir_.filePath("no-such-folder/out.param");
     auto error = std::make_shared<QString>();
@@ -242,7 +227,8 @@ class ExportTest : public QObject {
       *stillOpen = dialog->isVisible();
       dialog->reject();
     });
-    clickMenu(window, QStringLiteral("File"), QStringLiteral("Export calibration..."));
+    magcal::test::clickMenu(window, QStringLiteral("File"),
+                            QStringLiteral("Export calibration..."));
     QTRY_VERIFY_WITH_TIMEOUT(!error->isEmpty(), kModalTimeoutMs);
     QTRY_VERIFY(!QApplication::activeModalWidget());
     QVERIFY(*stillOpen);

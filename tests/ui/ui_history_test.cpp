@@ -69,23 +69,6 @@ history::HistoryRecord recordFor(const std::string& serial, int i) {
   return r;
 }
 
-// Clicks a menu bar entry, then an entry of the menu it opens, as a person would.
-void clickMenu(QMainWindow& window, const QString& menuText, const QString& actionText) {
-  QMenuBar* bar = window.menuBar();
-  QAction* menuAction = nullptr;
-  for (QAction* a : bar->actions())
-    if (a->text().remove(QLatin1Char('&')) == menuText) menuAction = a;
-  QVERIFY2(menuAction, qPrintable(menuText));
-  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
-  QMenu* menu = menuAction->menu();
-  QTRY_VERIFY(menu->isVisible());
-  QAction* item = nullptr;
-  for (QAction* a : menu->actions())
-    if (a->text().remove(QLatin1Char('&')) == actionText) item = a;
-  QVERIFY2(item, qPrintable(actionText));
-  QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(item).center());
-}
-
 }  // namespace
 
 class HistoryTest : public QObject {
@@ -107,7 +90,7 @@ class HistoryTest : public QObject {
     window.resize(1400, 900);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    clickMenu(window, window.tr("Tools"), window.tr("History..."));
+    magcal::test::clickMenu(window, window.tr("Tools"), window.tr("History..."));
     QTRY_VERIFY(window.historyView() && window.historyView()->isVisible());
     HistoryView* view = window.historyView();
     QVERIFY(QTest::qWaitForWindowExposed(view));

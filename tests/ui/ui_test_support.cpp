@@ -3,6 +3,8 @@
 #include <QScreen>
 
 #include <QDir>
+#include <QMenu>
+#include <QMenuBar>
 #include <QSet>
 #include <QStandardPaths>
 #include <QWidget>
@@ -41,6 +43,22 @@ int distinctColours(const QImage& image) {
   for (int y = 0; y < img.height(); y += 3)
     for (int x = 0; x < img.width(); x += 3) colours.insert(img.pixel(x, y));
   return colours.size();
+}
+
+void clickMenu(QMainWindow& window, const QString& menuText, const QString& actionText) {
+  QMenuBar* bar = window.menuBar();
+  QAction* menuAction = nullptr;
+  for (QAction* a : bar->actions())
+    if (a->text().remove(QLatin1Char('&')) == menuText) menuAction = a;
+  QVERIFY2(menuAction, qPrintable(menuText));
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
+  QMenu* menu = menuAction->menu();
+  QTRY_VERIFY(menu->isVisible());
+  QAction* item = nullptr;
+  for (QAction* a : menu->actions())
+    if (a->text().remove(QLatin1Char('&')) == actionText) item = a;
+  QVERIFY2(item && item->isEnabled(), qPrintable(actionText));
+  QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(item).center());
 }
 
 StallMonitor::StallMonitor() {

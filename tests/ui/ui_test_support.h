@@ -3,6 +3,7 @@
 // the screenshot folder, and an event-loop stall monitor.
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QMainWindow>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -20,6 +21,10 @@ QString outputDir();
 QString saveScreenshot(QWidget* widget, const QString& name);
 /// Number of distinct colours in a widget grab: a blank or black window has one or two.
 int distinctColours(const QImage& image);
+
+/// Clicks a menu bar entry, then an (enabled) entry of the menu it opens, as a person would; the
+/// texts are compared without their '&' shortcut markers.
+void clickMenu(QMainWindow& window, const QString& menuText, const QString& actionText);
 
 /// Measures the longest gap between 2 ms timer ticks on the GUI thread: how long the event loop
 /// was blocked (a blocked loop delays every repaint and input event by as much).
