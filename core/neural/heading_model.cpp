@@ -83,6 +83,29 @@ double meanSquaredDeg(const std::vector<double>& correction, const std::vector<d
   return target.empty() ? 0.0 : s / double(target.size());
 }
 
+// One network equal to the mean of `nets` (same sizes, one hidden layer each): their hidden
+// units side by side, the output weights divided by their number, the output biases averaged.
+Mlp averagedNetwork(const std::vector<Mlp>& nets, const std::vector<Activation>& acts) {
+  const int in = nets.front().sizes()[0], hid = nets.front().sizes()[1];
+  const int out = nets.front().sizes()[2], k = int(nets.size());
+  Mlp merged({in, hid * k, out}, acts, 1);
+  Eigen::VectorXd p(merged.parameterCount());
+  const long w1 = long(hid) * in, l1 = w1 + hid;  // one network's first layer: weights, bias
+  Eigen::Index at = 0;
+  for (const Mlp& n : nets) p.segment(at, w1) = n.parameters().head(w1), at += w1;
+  for (const Mlp& n : nets) p.segment(at, hid) = n.parameters().segment(w1, hid), at += hid;
+  for (int o = 0; o < out; ++o)
+    for (const Mlp& n : nets)
+      p.segment(at, hid) = n.parameters().segment(l1 + long(o) * hid, hid) / double(k), at += hid;
+  for (int o = 0; o < out; ++o) {
+    double b = 0;
+    for (const Mlp& n : nets) b += n.parameters()[l1 + long(out) * hid + o];
+    p[at++] = b / double(k);
+  }
+  merged.setParameters(p);
+  return merged;
+}
+
 }  // namespace
 
 HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
@@ -125,17 +148,24 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
   sizes.push_back(m.output_ == CorrectionOutput::kAngle ? 1 : 2);
   std::vector<Activation> acts(options.hidden.size(), options.hiddenActivation);
   acts.push_back(Activation::kLinear);
-  m.net_ = Mlp(sizes, acts, options.seed);
-  TrainReport r = neural::train(m.net_, m.featureMatrix(in), m.targets(fitTarget),
-                                m.featureMatrix(valIn), m.targets(valTarget), options.training);
+  const Eigen::MatrixXd x = m.featureMatrix(in), xVal = m.featureMatrix(valIn);
+  const Eigen::MatrixXd y = m.targets(fitTarget), yVal = m.targets(valTarget);
+  const int members = options.hidden.size() == 1 ? std::max(1, options.ensembleSize) : 1;
+  std::vector<Mlp> nets;
+  TrainReport r;
+  for (int k = 0; k < members; ++k) {
+    nets.emplace_back(sizes, acts, options.seed + std::uint64_t(k));
+    r = neural::train(nets.back(), x, y, xVal, yVal, options.training);
+  }
+  m.net_ = members == 1 ? nets.front() : averagedNetwork(nets, acts);
   if (!m.base_.empty()) {
     // Keep the residual only where it helps on the data that judges it.
     const bool haveVal = !valIn.empty();
     const auto& judgeIn = haveVal ? valIn : in;
     const auto& judgeTarget = haveVal ? valTarget : fitTarget;
-    const Eigen::MatrixXd y = m.net_.forward(m.featureMatrix(judgeIn));
+    const Eigen::MatrixXd yJudge = m.net_.forward(m.featureMatrix(judgeIn));
     std::vector<double> net(judgeIn.size());
-    for (std::size_t i = 0; i < net.size(); ++i) net[i] = m.networkDeg(y, long(i));
+    for (std::size_t i = 0; i < net.size(); ++i) net[i] = m.networkDeg(yJudge, long(i));
     const double withResidual = meanSquaredDeg(net, judgeTarget);
     const double firstStage =
         meanSquaredDeg(std::vector<double>(judgeTarget.size(), 0.0), judgeTarget);

@@ -31,6 +31,14 @@ struct HeadingModelOptions {
   bool useField = false;
   CorrectionOutput output = CorrectionOutput::kAngle;
   std::uint64_t seed = 1;  ///< initial weights
+  /// Networks trained from different initial weights (seeds seed, seed + 1, ...) and averaged
+  /// (one hidden layer only; deeper networks train one). The average is stored as one network
+  /// with their hidden units side by side and the output weights divided by their number, so a
+  /// model file and the device array keep their form; the report is the last member's. 1 by
+  /// default: 3 was measured on the motion family (docs/heading-and-network.md) and lowered the
+  /// held-out bar margins by 3 % on average (seeds 12/22/32) without changing which members meet
+  /// the bar, at 2.5x the training time.
+  int ensembleSize = 1;
   /// With a first stage: the residual network is kept only when it removes more than this
   /// fraction of the first stage's validation MSE. 0: any improvement. 0.15 was tried on the
   /// motion family (seeds 11, 21, 31): it dropped the vehicle's residual on seed 11 (good) but not

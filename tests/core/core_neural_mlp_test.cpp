@@ -260,3 +260,42 @@ TEST(HeadingModel, LearnsTheResidualOfAFirstStageAndDropsAUselessOne) {
   EXPECT_THROW((void)HeadingModel::train(in, withTilt, val, valWithTilt, o, nullptr, {1.0, 2.0}),
                std::invalid_argument);
 }
+
+// An ensemble is the mean of its members: three networks trained from seeds 4, 5, 6 and stored
+// as one network with their hidden units side by side give, sample for sample, the mean of the
+// three trained alone; saved and loaded it is one 30-unit network with the same output.
+TEST(HeadingModel, EnsembleIsTheMeanOfItsMembersInOneNetwork) {
+  std::vector<HeadingInput> in, val;
+  std::vector<double> t, tv;
+  for (int i = 0; i < 1500; ++i) {
+    HeadingInput s;
+    s.magneticHeadingDeg = std::fmod(i * 7.31, 360.0);
+    s.pitchRad = 0.1 * std::sin(i * 0.013);
+    s.rollRad = 0.1 * std::cos(i * 0.007);
+    const double h = s.magneticHeadingDeg * M_PI / 180;
+    (i % 5 == 0 ? val : in).push_back(s);
+    (i % 5 == 0 ? tv : t).push_back(2 * std::sin(h) + std::cos(3 * h) + 5 * s.rollRad);
+  }
+  HeadingModelOptions o;
+  o.seed = 4;
+  o.training.maxEpochs = 30;
+  o.ensembleSize = 3;
+  const HeadingModel ensemble = HeadingModel::train(in, t, val, tv, o);
+  std::vector<HeadingModel> members;
+  o.ensembleSize = 1;
+  for (std::uint64_t s = 4; s < 7; ++s) {
+    o.seed = s;
+    members.push_back(HeadingModel::train(in, t, val, tv, o));
+  }
+  ASSERT_EQ(ensemble.network().sizes(), (std::vector<int>{4, 30, 1}));
+  double spread = 0;
+  for (std::size_t i = 0; i < val.size(); i += 17) {
+    double mean = 0;
+    for (const HeadingModel& m : members) mean += m.correctionDeg(val[i]) / 3.0;
+    EXPECT_NEAR(ensemble.correctionDeg(val[i]), mean, 1e-9) << "sample " << i;
+    spread = std::max(spread, std::abs(members[0].correctionDeg(val[i]) - mean));
+  }
+  EXPECT_GT(spread, 1e-6);  // the members differ, so the test can tell a mean from a member
+  const HeadingModel back = HeadingModel::fromJson(nlohmann::json::parse(ensemble.toJson().dump()));
+  EXPECT_NEAR(back.correctionDeg(val[5]), ensemble.correctionDeg(val[5]), 1e-9);
+}
