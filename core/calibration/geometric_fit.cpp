@@ -339,8 +339,17 @@ CrossValidation crossValidateP(const SampleColumns& c, const Refined& fit,
   const auto n = static_cast<Eigen::Index>(c.size());
   const Column heldR(held.data(), n), trainR(train.data(), n), sw(c.weight.data(), n);
   const double wsum = sw.sum();
+  std::vector<double> foldMse;
+  for (int k = 0; k < foldCount; ++k) {
+    const auto b = static_cast<Eigen::Index>(c.foldBegin[k]);
+    const auto m = static_cast<Eigen::Index>(c.foldBegin[k + 1]) - b;
+    const double wk = sw.segment(b, m).sum();
+    foldMse.push_back(
+        wk > 0 ? (sw.segment(b, m) * heldR.segment(b, m).min(clip).square()).sum() / wk : 0.0);
+  }
   return {std::sqrt((sw * heldR.min(clip).square()).sum() / wsum),
-          std::sqrt((sw * trainR.min(clip).square()).sum() / wsum), std::move(leaveFoldOut)};
+          std::sqrt((sw * trainR.min(clip).square()).sum() / wsum), std::move(leaveFoldOut),
+          std::move(foldMse)};
 }
 
 }  // namespace

@@ -95,6 +95,10 @@ struct CrossValidation {
   /// theta_-k of every fold: the fit without that fold's directions (jackknife of anything
   /// derived from theta, e.g. the heading: coverage error the covariance does not see).
   std::vector<Theta> leaveFoldOut;
+  /// Weighted mean squared held-out residual of every fold (clipped as heldOutRms): paired
+  /// across models on the same folds, their fold-to-fold scatter says whether a held-out gain
+  /// is more than chance.
+  std::vector<double> heldOutFoldMse;
 };
 CrossValidation crossValidate(const SampleColumns& columns, const Refined& fit,
                               const RefineOptions& options);

@@ -57,6 +57,24 @@ std::string nameOf(const Candidate& c) {
   return c.keep() ? "keep" : toString(c.model) + (c.gyroscopePrior ? "+gyro" : "");
 }
 
+// Whether `rich` beats `simple` on held-out data by more than chance: the mean of the paired
+// per-fold differences of the held-out mean squared residual exceeds kFoldGainSignificance
+// standard errors of that mean (same folds for both models, so fold difficulty cancels).
+bool consistentlyBetter(const Candidate& rich, const Candidate& simple) {
+  const std::size_t k = rich.heldOutFoldMse.size();
+  if (k < 2 || simple.heldOutFoldMse.size() != k) return false;
+  double s = 0, s2 = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double d = simple.heldOutFoldMse[i] - rich.heldOutFoldMse[i];
+    s += d;
+    s2 += d * d;
+  }
+  const double n = static_cast<double>(k);
+  const double mean = s / n;
+  const double se = std::sqrt(std::max(0.0, (s2 - n * mean * mean) / (n - 1)) / n);
+  return mean > kFoldGainSignificance * se;
+}
+
 }  // namespace
 
 double Candidate::sigmaDeg() const { return std::hypot(noiseSigmaDeg, coverageSigmaDeg); }
@@ -108,6 +126,7 @@ Candidate fitCandidate(const std::vector<Eigen::Vector3d>& samples, const FitOpt
   c.refined = fit::refine(context.columns, fit::thetaFrom(start, ro.shape), ro);
   const fit::CrossValidation cv = fit::crossValidate(context.columns, c.refined, ro);
   c.heldOutRms = cv.heldOutRms;
+  c.heldOutFoldMse = cv.heldOutFoldMse;
   c.trainRms = cv.trainRms;
   const FitResult s =
       summarise(samples, options, model, ro, c.refined, context.observability, false);
@@ -142,10 +161,15 @@ Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& h
   for (std::size_t i = 0; i < candidates.size(); ++i)
     if (!candidates[i].keep() && candidates[i].gyroscopePrior == gyro) order.push_back(i);
   if (narrowTilt) std::reverse(order.begin(), order.end());
-  for (std::size_t i : order)
+  const bool sparse = gapsPercent > kSparseGapsPercent;
+  for (std::size_t i : order) {
     if (ref == candidates.size() ||
-        candidates[i].heldOutRms < (1.0 - gain) * candidates[ref].heldOutRms)
+        candidates[i].heldOutRms < (1.0 - gain) * candidates[ref].heldOutRms ||
+        (!sparse && !narrowTilt && candidates[i].model > candidates[ref].model &&
+         candidates[i].heldOutRms < candidates[ref].heldOutRms &&
+         consistentlyBetter(candidates[i], candidates[ref])))
       ref = i;
+  }
   std::size_t keep = candidates.size();
   for (std::size_t i = 0; i < candidates.size(); ++i)
     if (candidates[i].keep()) keep = i;

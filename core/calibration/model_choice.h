@@ -8,7 +8,8 @@
 // heading moves when a fifth of the directions is left out).
 //
 // Rule (heading is what the calibration is for): the reference is the magnetometer-only model
-// with the lowest held-out residual (a richer one must be 1 % lower). Against it every
+// with the lowest held-out residual (a richer one must be 1 % lower, or lower consistently over
+// the folds: kFoldGainSignificance). Against it every
 // candidate's heading bias is estimated as the part of its heading difference to the
 // reference that the reference's own uncertainty does not explain, bias^2 = max(0, D^2 -
 // max(0, s_ref^2 - s^2)) (nested fits on the same data: the difference has the variance
@@ -39,6 +40,18 @@ constexpr double kReferenceGain = 0.01;
 constexpr double kSparseGapsPercent = 40.0;
 constexpr double kSparseReferenceGain = 0.10;
 
+/// A richer model also becomes the reference (not on sparse coverage or narrow tilt) when its
+/// held-out gain is below kReferenceGain but consistent over the folds: the mean of the paired
+/// per-fold differences of the held-out mean squared residual exceeds this many standard errors
+/// (the one-sided 95 % quantile of Student's t with kFitFolds - 1 = 4 degrees of freedom; a
+/// textbook figure, not fitted). The fixed 1 % ignores how precisely the folds measure a gain.
+/// Measured t (richer vs reference, BROAD, where the gain is below 1 %): 34 magnetometer only
+/// diag vs sphere 3.36 (gain 0.55 %: diag becomes the reference, 0.927x -> 0.913x); every other
+/// case 1.92 at most (34 with IMU full+gyro 1.92, 28 1.17, 33 1.19/0.51, 34 control 1.75).
+/// Motivated by 34, so BROAD 34 does not test it independently; the constant itself was not
+/// chosen on any trial.
+constexpr double kFoldGainSignificance = 2.132;
+
 /// The jackknife responds to noise too: on simulated full spheres (tumble, N = 1000, 0.5 uT,
 /// where the covariance is honest: hard-iron z RMS 0.86) its variance is about 2.0x the
 /// covariance's heading variance (0.143 vs 0.099 deg on seed 1; with the ratio, 40 seeds of the
@@ -53,6 +66,7 @@ struct Candidate {
   fit::Refined refined;
   Calibration calibration;
   double heldOutRms = 0.0, trainRms = 0.0;
+  std::vector<double> heldOutFoldMse;  ///< per cross-validation fold (fit::CrossValidation)
   double noiseSigmaDeg = 0.0, coverageSigmaDeg = 0.0;
   double biasDeg = 0.0, expectedErrorDeg = 0.0, changeDeg = 0.0;
   std::string note;

@@ -8,11 +8,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numeric>
 #include <string>
 
 #include "core/calibration/coverage.h"
 #include "core/calibration/field_uniformity.h"
 #include "core/calibration/fit.h"
+#include "core/calibration/fit_quality.h"
 #include "core/calibration/robust_screen.h"
 #include "tests/core/core_calibration_heading_reference.h"
 
@@ -197,23 +199,12 @@ INSTANTIATE_TEST_SUITE_P(Broad, MagnetTrial,
                                            MagnetCase{k32, true, {40, 89, 101, 125}, 1.154},
                                            MagnetCase{k33, false, {47, 93, 102, 130}, 1.265},
                                            MagnetCase{k33, true, {47, 93, 102, 130}, 1.265},
+                                           MagnetCase{k34, false, {51, 96, 102, 128}, 0.920},
                                            MagnetCase{k34, true, {51, 96, 102, 128}, 0.920}),
                          [](const auto& info) {
                            return std::string("Trial") + std::string(info.param.file).substr(0, 2) +
                                   (info.param.imu ? "WithImu" : "MagnetometerOnly");
                          });
-
-// Goal (MotionCal's 0.920x) missed by 1 % magnetometer only: the sphere is chosen (0.927x);
-// diag would give 0.913x. Checked against 0.935x so a regression still fails.
-TEST(BroadTrials, Trial34MagnetometerOnlyKnownMissWithinOnePercentOfMotionCal) {
-  for (bool imu : {false}) {
-    const Outcome a = magnetTrial(k34, {51, 96, 102, 128}, imu);
-    std::printf("34 %s: auto %s %.3fx (goal 0.920x)\n", imu ? "IMU" : "mag",
-                toString(a.fit.model).c_str(), a.heading);
-    EXPECT_LE(a.heading, 0.935);
-    EXPECT_TRUE(a.fit.verdict.pass) << a.fit.report();
-  }
-}
 
 struct JudgedOn04 {
   FitResult fit;
@@ -252,8 +243,11 @@ TEST(BroadTrials, Trial28WithImuRefusedAsNonUniformFieldWithTimeRanges) {
 
 // Magnetometer only, goal not met: the fit passes at 1.30x raw on 04. The transient screen
 // rejects 3.7 % (its time ranges are reported); the inliers' |B| consistency looks like 04's own
-// (within-direction-region spread 1.38x the white noise against 1.24x on 04), so no magnitude
-// test separates them. Checked against MotionCal's 2.61x and for the reported ranges, so a
+// (within-direction-region spread 1.38x the white noise against 1.24x on 04; same direction far
+// apart in time 1.43x against 04's 1.53x; time-half fits disagree by 4.6 sigma against 02's 3.4
+// and 10's 14.5 on thirds: DISABLED_TimeStructure), so no magnitude test separates them, and
+// leaving 1-8 s guard bands around the rejected ranges still gives 1.15-1.31x
+// (DISABLED_GuardBand28). Checked against MotionCal's 2.61x and for the reported ranges, so a
 // regression fails.
 TEST(BroadTrials, Trial28MagnetometerOnlyKnownMissBeatsMotionCalAndNamesRanges) {
   const JudgedOn04 a = fitOn28JudgeOn04(false);
@@ -537,6 +531,180 @@ TEST(BroadTrials, DISABLED_HeadingChangeShape) {
           fit.predictedHeadingErrorDeg,
           headingErrorAgainstReferenceDeg(r.rec, fit.calibration, movement),
           headingErrorAgainstReferenceDeg(r.rec, Calibration{}, movement));
+    }
+  }
+}
+// Survey behind docs/calibration-method.md ("Trial 28 magnetometer only"): can the magnitude
+// residuals alone show a field that changes with position? On the chosen fit's inliers, per
+// case: residual RMS in units of the white noise (from successive differences); RMS difference
+// of residuals of samples in the same direction (within 5 deg) far apart in time (> 20 s)
+// against close in time (2-20 s), both over the white noise (a uniform field with a
+// sensor-fixed error makes them equal); and the heading difference D of fits on time halves
+// (thirds) with its ratio Z to their combined predicted 1 sigma. The cases are every BROAD
+// file (movement phase; magnet trials' magnet and control segments).
+struct SurveyCase {
+  std::string name;
+  const char* file;
+  double from, to;  // time window; from < 0: the movement phase
+};
+void surveyTime(const SurveyCase& k, bool imu) {
+  const Recording r = load(k.file);
+  const auto use = [&](std::size_t i) {
+    return k.from < 0 ? static_cast<bool>(r.rec.movement[i])
+                      : r.rec.time[i] >= k.from && r.rec.time[i] <= k.to;
+  };
+  auto [magAll, oAll] = input(r, use, imu);
+  const FitResult fit = fitCalibration(magAll, oAll);
+  const Rejection rej = rejectedSamples(magAll, fit.calibration, oAll.time);
+  std::vector<Eigen::Vector3d> mag, acc;
+  std::vector<double> t;
+  for (std::size_t i = 0; i < magAll.size(); ++i) {
+    if (rej.rejected[i]) continue;
+    mag.push_back(magAll[i]);
+    t.push_back(oAll.time[i]);
+    if (imu) acc.push_back(oAll.accelerometer[i]);
+  }
+  const Calibration& cal = fit.calibration;
+  const std::size_t n = mag.size();
+  std::vector<double> res(n);
+  std::vector<Eigen::Vector3d> dir(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d f = cal.apply(mag[i]);
+    res[i] = f.norm() - cal.fieldStrength;
+    dir[i] = f.normalized();
+  }
+  double sd = 0;
+  for (std::size_t i = 1; i < n; ++i) sd += std::pow(res[i] - res[i - 1], 2);
+  const double white = std::sqrt(sd / (n - 1) / 2);
+  // Same direction (within 5 deg), far apart in time (> 20 s) vs close (< 20 s, > 2 s).
+  const double cosMax = std::cos(5.0 / 57.2958);
+  double far2 = 0, near2 = 0;
+  long nf = 0, nn = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (dir[i].dot(dir[j]) < cosMax) continue;
+      const double dt = std::abs(t[j] - t[i]);
+      const double d2 = std::pow(res[i] - res[j], 2) / 2;
+      if (dt > 20) {
+        far2 += d2;
+        ++nf;
+      } else if (dt > 2) {
+        near2 += d2;
+        ++nn;
+      }
+    }
+  // Split halves in time, each fitted with the chosen model.
+  std::string halves;
+  for (int parts : {2, 3}) {
+    std::vector<FitResult> h;
+    for (int p = 0; p < parts; ++p) {
+      std::vector<Eigen::Vector3d> m;
+      FitOptions o;
+      o.expectedDipDeg = 68.7;
+      o.model = fit.model == FitModel::Keep ? FitModel::Full : fit.model;
+      for (std::size_t i = p * n / parts; i < (p + 1) * n / parts; ++i) {
+        m.push_back(mag[i]);
+        o.time.push_back(t[i]);
+        if (imu) {
+          o.accelerometer.push_back(acc[i]);
+        }
+      }
+      h.push_back(fitCalibration(m, o));
+    }
+    double zmax = 0, dmax = 0;
+    for (int a = 0; a < parts; ++a)
+      for (int b = a + 1; b < parts; ++b) {
+        const double d =
+            recordedHeadingDifferenceDeg(h[a].calibration, h[b].calibration, mag, {}, acc, 68.7);
+        const double z =
+            d / std::hypot(h[a].predictedHeadingErrorDeg, h[b].predictedHeadingErrorDeg);
+        zmax = std::max(zmax, z);
+        dmax = std::max(dmax, d);
+      }
+    char text[96];
+    std::snprintf(text, sizeof text, " split%d D %.3f Z %.2f", parts, dmax, zmax);
+    halves += text;
+  }
+  double longest = 0;
+  for (const auto& x : fit.rejection.ranges) longest = std::max(longest, x.end - x.begin);
+  std::printf("   rejected %zu (%.1f %%), %zu ranges, longest %.2f s\n", fit.rejection.count,
+              100 * fit.rejection.fraction, fit.rejection.ranges.size(), longest);
+  std::printf("%-6s %s %-7s white %.3f rms %.2fx far %.2fx (%ld) near %.2fx (%ld)%s\n",
+              k.name.c_str(), imu ? "imu" : "mag", toString(fit.model).c_str(), white,
+              std::sqrt(std::accumulate(res.begin(), res.end(), 0.0,
+                                        [](double a, double x) { return a + x * x; }) /
+                        n) /
+                  white,
+              std::sqrt(far2 / std::max(nf, 1L)) / white, nf,
+              std::sqrt(near2 / std::max(nn, 1L)) / white, nn, halves.c_str());
+}
+
+std::vector<SurveyCase> surveyCases() {
+  return {
+      {"01", k01, -1, 0},
+      {"02", k02, -1, 0},
+      {"03", k03, -1, 0},
+      {"04", k04, -1, 0},
+      {"06", k06, -1, 0},
+      {"10", "10_undisturbed_slow_translation_A_28p57Hz.csv", -1, 0},
+      {"15", "15_undisturbed_fast_translation_A_28p57Hz.csv", -1, 0},
+      {"24", "24_disturbed_tapping_A_28p57Hz.csv", -1, 0},
+      {"26", "26_disturbed_phone_vibration_A_28p57Hz.csv", -1, 0},
+      {"28", k28, -1, 0},
+      {"32", k32, 40, 89},
+      {"33", k33, 47, 93},
+      {"34", k34, 51, 96},
+      {"32c", k32, 101, 125},
+      {"33c", k33, 102, 130},
+      {"34c", k34, 102, 128},
+  };
+}
+
+TEST(BroadTrials, DISABLED_TimeStructure) {
+  for (const auto& k : surveyCases())
+    for (bool imu : {false, true}) surveyTime(k, imu);
+}
+
+// Survey: does a wider cut around 28's rejected transients (guard bands of 1-8 s) leave a fit
+// that holds on 04? It does not (1.15-1.31x): the disturbance is not confined to the transients.
+TEST(BroadTrials, DISABLED_GuardBand28) {
+  for (bool imu : {false, true}) {
+    const Recording r = load(k28), judge = load(k04);
+    const auto movement = [&](std::size_t i) { return static_cast<bool>(r.rec.movement[i]); };
+    const auto judged = [&](std::size_t i) { return static_cast<bool>(judge.rec.movement[i]); };
+    auto [mag, o] = input(r, movement, imu);
+    const FitResult fit = fitCalibration(mag, o);
+    const double raw04 = headingErrorAgainstReferenceDeg(judge.rec, Calibration{}, judged);
+    std::printf("28 %s chosen %s b (%.2f %.2f %.2f) R %.2f on04 %.3fx\n", imu ? "imu" : "mag",
+                toString(fit.model).c_str(), fit.calibration.hardIron.x(),
+                fit.calibration.hardIron.y(), fit.calibration.hardIron.z(),
+                fit.calibration.fieldStrength,
+                headingErrorAgainstReferenceDeg(judge.rec, fit.calibration, judged) / raw04);
+    for (const auto& x : fit.rejection.ranges)
+      std::printf("  range %.2f-%.2f (%zu)\n", x.begin, x.end, x.samples);
+    for (double guard : {0.0, 1.0, 2.0, 4.0, 8.0}) {
+      std::vector<Eigen::Vector3d> m;
+      FitOptions oo;
+      oo.expectedDipDeg = 68.7;
+      for (std::size_t i = 0; i < mag.size(); ++i) {
+        bool near = false;
+        for (const auto& x : fit.rejection.ranges)
+          near |= o.time[i] >= x.begin - guard && o.time[i] <= x.end + guard;
+        if (near) continue;
+        m.push_back(mag[i]);
+        oo.time.push_back(o.time[i]);
+        if (imu) {
+          oo.accelerometer.push_back(o.accelerometer[i]);
+          oo.gyroscope.push_back(o.gyroscope[i]);
+        }
+      }
+      for (auto model : {FitModel::Auto, FitModel::Sphere, FitModel::Full}) {
+        oo.model = model;
+        const FitResult g = fitCalibration(m, oo);
+        std::printf("  guard %.0f s: kept %zu of %zu, %s -> %s %.3fx on 04\n", guard, m.size(),
+                    mag.size(), toString(model).c_str(), toString(g.model).c_str(),
+                    headingErrorAgainstReferenceDeg(judge.rec, g.calibration, judged) / raw04);
+      }
     }
   }
 }
