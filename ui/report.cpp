@@ -290,6 +290,20 @@ nlohmann::json reportJson(const WizardState& s, const ReportMeta& meta) {
   return j;
 }
 
+std::string reportHtmlText(const WizardState& s, const ReportMeta& meta) {
+  return report::toHtml(report::buildReportDocument(reportModelFromWizard(s, meta))).toStdString();
+}
+
+std::string reportPdfBytes(const WizardState& s, const ReportMeta& meta) {
+  const QByteArray pdf =
+      report::renderPdf(report::buildReportDocument(reportModelFromWizard(s, meta)));
+  return std::string(pdf.constData(), static_cast<std::size_t>(pdf.size()));
+}
+
+std::string reportJsonText(const WizardState& s, const ReportMeta& meta) {
+  return reportJson(s, meta).dump(2);
+}
+
 void writeReportHtml(const QString& path, const WizardState& s, const ReportMeta& meta) {
   report::writeReportHtml(reportModelFromWizard(s, meta), path);
 }
@@ -299,7 +313,7 @@ void writeReportPdf(const QString& path, const WizardState& s, const ReportMeta&
 }
 
 void writeReportJson(const QString& path, const WizardState& s, const ReportMeta& meta) {
-  io::writeFileAtomically(path.toStdString(), reportJson(s, meta).dump(2));
+  io::writeFileAtomically(path.toStdString(), reportJsonText(s, meta));
 }
 
 }  // namespace magcal::ui

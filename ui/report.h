@@ -4,6 +4,7 @@
 // machines.
 #include <QString>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "ui/report/report_model.h"
 #include "ui/wizard/wizard_state.h"
@@ -24,5 +25,9 @@ nlohmann::json reportJson(const WizardState& state, const ReportMeta& meta);
 void writeReportHtml(const QString& path, const WizardState& state, const ReportMeta& meta);
 void writeReportPdf(const QString& path, const WizardState& state, const ReportMeta& meta);
 void writeReportJson(const QString& path, const WizardState& state, const ReportMeta& meta);
+/// The same three reports' bytes, for a caller that writes them with other files as one set.
+[[nodiscard]] std::string reportHtmlText(const WizardState& state, const ReportMeta& meta);
+[[nodiscard]] std::string reportPdfBytes(const WizardState& state, const ReportMeta& meta);
+[[nodiscard]] std::string reportJsonText(const WizardState& state, const ReportMeta& meta);
 
 }  // namespace magcal::ui

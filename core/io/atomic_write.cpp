@@ -58,8 +58,11 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
   writeFileAtomically(path, text.str());
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  if (isSpecialFile(path)) return writeInPlace(path, content);
+namespace {
+
+/// Writes `content` to a new temporary file beside `path` and fsyncs it; returns its name. On
+/// failure the temporary is removed and the error names `path` and the reason.
+std::filesystem::path writeTemporary(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path temp = target.parent_path() /
@@ -70,14 +73,44 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   // fsync before the rename: otherwise a crash right after can leave an empty file under the name.
   if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
   if (::close(fd) != 0 && error == 0 && errno != EINTR) error = errno;
-  if (error == 0 && ::rename(temp.c_str(), target.c_str()) != 0) {
-    error = errno;
-    ::unlink(temp.c_str());
-    failWith(path, "rename the temporary file into place", error);
-  }
   if (error != 0) {
     ::unlink(temp.c_str());
     failWith(path, "write", error);
+  }
+  return temp;
+}
+
+void renameIntoPlace(const std::filesystem::path& temp, const std::string& path) {
+  if (::rename(temp.c_str(), path.c_str()) == 0) return;
+  const int error = errno;
+  ::unlink(temp.c_str());
+  failWith(path, "rename the temporary file into place", error);
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  if (isSpecialFile(path)) return writeInPlace(path, content);
+  renameIntoPlace(writeTemporary(path, content), path);
+}
+
+void writeFilesAtomically(const std::vector<FileContent>& files) {
+  std::vector<std::filesystem::path> temps;
+  try {
+    for (const auto& f : files) temps.push_back(writeTemporary(f.path, f.content));
+  } catch (...) {
+    for (const auto& t : temps) ::unlink(t.c_str());
+    throw;
+  }
+  // Renames do not allocate space, so they do not fail on a full disk; one that fails anyway
+  // (the folder removed meanwhile) reports its file, and the later temporaries go too.
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    try {
+      renameIntoPlace(temps[i], files[i].path);
+    } catch (...) {
+      for (std::size_t j = i + 1; j < temps.size(); ++j) ::unlink(temps[j].c_str());
+      throw;
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace magcal::io {
 
@@ -13,6 +14,18 @@ namespace magcal::io {
 /// A special file (isSpecialFile) is written directly instead.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+struct FileContent {
+  std::string path;
+  std::string content;
+};
+
+/// A set of files that belong together (the wizard's calibration, session and reports), all or
+/// none: each is written to its temporary file first; only when every one is complete are they
+/// renamed into place. A failed write removes all the temporaries and throws like
+/// writeFileAtomically, naming the file and the reason: no file of the set appears and files
+/// already under those names are unchanged. Special files are not supported here.
+void writeFilesAtomically(const std::vector<FileContent>& files);
 
 /// True when `path` exists and is not a regular file (a device such as /dev/stdout or /dev/full,
 /// a FIFO): such a target is written in place, never replaced by a rename (as root that would

@@ -435,8 +435,10 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
   return file;
 }
 
+std::string calibrationFileText(const CalibrationFile& file) { return toJson(file).dump(2) + "\n"; }
+
 void writeCalibrationFile(const std::string& path, const CalibrationFile& file) {
-  writeFileAtomically(path, toJson(file).dump(2) + "\n");
+  writeFileAtomically(path, calibrationFileText(file));
 }
 
 CalibrationFile readCalibrationFile(const std::string& path) {

@@ -36,6 +36,8 @@ nlohmann::json toJson(const CalibrationFile& file);
 /// Validates and converts; InputError(source, 0, "key 'x': ...") on anything missing or wrong.
 CalibrationFile calibrationFromJson(const nlohmann::json& json, const std::string& source);
 
+/// The file's text as writeCalibrationFile writes it (pretty-printed JSON).
+[[nodiscard]] std::string calibrationFileText(const CalibrationFile& file);
 /// Atomic write (temporary file + rename), pretty-printed.
 void writeCalibrationFile(const std::string& path, const CalibrationFile& file);
 /// Reads and validates; JSON syntax errors name the line.

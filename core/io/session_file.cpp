@@ -263,8 +263,10 @@ SessionFile sessionFromJson(const json& j, const std::string& source) {
   return s;
 }
 
+std::string sessionFileText(const SessionFile& session) { return toJson(session).dump(1) + "\n"; }
+
 void writeSessionFile(const std::string& path, const SessionFile& session) {
-  io::writeFileAtomically(path, toJson(session).dump(1) + "\n");
+  io::writeFileAtomically(path, sessionFileText(session));
 }
 
 SessionFile readSessionFile(const std::string& path) {

@@ -58,6 +58,8 @@ struct SessionFile {
 [[nodiscard]] nlohmann::json toJson(const SessionFile& session);
 /// Validates and converts; InputError(source, 0, "key 'raw_ut' row 4: ...") on anything wrong.
 [[nodiscard]] SessionFile sessionFromJson(const nlohmann::json& json, const std::string& source);
+/// The file's text as writeSessionFile writes it.
+[[nodiscard]] std::string sessionFileText(const SessionFile& session);
 /// Temporary file + rename: a failed save leaves the previous file as it was.
 void writeSessionFile(const std::string& path, const SessionFile& session);
 /// Reads and validates; JSON syntax errors name the line.

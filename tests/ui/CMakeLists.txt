@@ -19,3 +19,10 @@ endforeach()
 add_dependencies(ui_report_pdf_test magcal)
 # The export test compares the workstation's files with `magcal export`'s.
 add_dependencies(ui_export_test magcal)
+# The wizard's full-disk test fails chosen files with ENOSPC/EIO through the test-only LD_PRELOAD
+# shim (tests/app/CMakeLists.txt), loading it by re-running itself.
+if(TARGET fail_io_preload)
+  add_dependencies(ui_wizard_full_disk_test fail_io_preload)
+  target_compile_definitions(ui_wizard_full_disk_test PRIVATE
+    MAGCAL_FAIL_IO_PRELOAD="$<TARGET_FILE:fail_io_preload>")
+endif()

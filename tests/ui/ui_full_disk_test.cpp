@@ -28,9 +28,16 @@
 #include "ui/point_cloud_view.h"
 #include "ui/recording_summary.h"
 #include "ui/session_file.h"
+#include "ui_full_disk_support.h"
 #include "ui_test_support.h"
 
 using namespace magcal::ui;
+using magcal::test::buttonWithText;
+using magcal::test::chooseFile;
+using magcal::test::clickInBox;
+using magcal::test::FileSizeLimit;
+using magcal::test::ModalScript;
+using magcal::test::visibleBox;
 
 namespace {
 
@@ -38,88 +45,6 @@ namespace {
 // smaller than the session below), large enough to hold many complete records.
 constexpr rlim_t kFileLimitBytes = 16 * 1024;
 constexpr int kSessionSamples = 1000;  // ~50 bytes each in the session file: 3 x the limit
-
-/// Limits the size of every file this process writes while it lives.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    rlimit limited = saved_;
-    limited.rlim_cur = bytes;
-    ok_ = setrlimit(RLIMIT_FSIZE, &limited) == 0;
-  }
-  ~FileSizeLimit() { lift(); }
-  void lift() { setrlimit(RLIMIT_FSIZE, &saved_); }
-  [[nodiscard]] bool ok() const { return ok_; }
-
- private:
-  rlimit saved_{};
-  bool ok_ = false;
-};
-
-QMessageBox* visibleBox(const QString& title) {
-  for (QWidget* w : QApplication::topLevelWidgets())
-    if (auto* box = qobject_cast<QMessageBox*>(w);
-        box && box->isVisible() && box->windowTitle() == title)
-      return box;
-  return nullptr;
-}
-
-QAbstractButton* buttonWithText(QMessageBox* box, const QString& text) {
-  for (QAbstractButton* b : box->buttons())
-    if (b->text() == text) return b;
-  return nullptr;
-}
-
-/// Answers the next modal dialogs in order (file dialogs, message boxes) from a timer, since
-/// QFileDialog::getSaveFileName and QMessageBox::exec block the test's own code.
-class ModalScript : public QObject {
- public:
-  using Step = std::function<bool(QWidget*)>;  // true once the step has handled the dialog
-  explicit ModalScript(std::vector<Step> steps) : steps_(std::move(steps)) {
-    connect(&timer_, &QTimer::timeout, this, [this] {
-      QWidget* modal = QApplication::activeModalWidget();
-      if (!modal || next_ >= steps_.size() || modal == last_) return;
-      if (steps_[next_](modal)) {
-        last_ = modal;
-        ++next_;
-      }
-    });
-    timer_.start(100);
-  }
-  [[nodiscard]] std::size_t done() const { return next_; }
-
- private:
-  std::vector<Step> steps_;
-  std::size_t next_ = 0;
-  QWidget* last_ = nullptr;
-  QTimer timer_;
-};
-
-ModalScript::Step chooseFile(const QString& path) {
-  return [path](QWidget* w) {
-    auto* dialog = qobject_cast<QFileDialog*>(w);
-    if (!dialog) return false;
-    // Typed as a user would: selectFile() is undone when the dialog's folder finishes loading.
-    auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
-    if (!name) return false;
-    name->setText(path);
-    QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
-    return true;
-  };
-}
-
-ModalScript::Step clickInBox(const QString& button, QString* text) {
-  return [button, text](QWidget* w) {
-    auto* box = qobject_cast<QMessageBox*>(w);
-    if (!box) return false;
-    *text = box->text();
-    QAbstractButton* b = buttonWithText(box, button);
-    if (!b) return false;
-    b->click();
-    return true;
-  };
-}
 
 }  // namespace
 

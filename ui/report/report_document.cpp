@@ -321,6 +321,18 @@ PdfLayout writePdf(const Document& d, const QString& path) {
   // Rendered in memory, then written by io::writeFileAtomically: QPdfWriter does not report a
   // failed write (a full disk would leave a truncated PDF under the name), the atomic writer does
   // (path and reason) and leaves the previous file untouched.
+  PdfLayout layout;
+  QByteArray bytes;
+  try {
+    bytes = renderPdf(d, &layout);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.toStdString() + ": " + e.what());
+  }
+  io::writeFileAtomically(path.toStdString(), std::string(bytes.constData(), bytes.size()));
+  return layout;
+}
+
+QByteArray renderPdf(const Document& d, PdfLayout* layout) {
   // Pass 1 measures (page count for "n / N"), pass 2 paints with the same breaks.
   int pages = 0;
   {
@@ -332,26 +344,25 @@ PdfLayout writePdf(const Document& d, const QString& path) {
       measure.add(d.blocks[i], i + 1 < d.blocks.size() ? &d.blocks[i + 1] : nullptr);
     pages = measure.pages();
   }
-  PdfLayout layout;
   QByteArray bytes;
   {
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     auto writer = makeWriter(&buffer, d.title);
     QPainter painter;
-    if (!painter.begin(writer.get()))
-      throw std::runtime_error(path.toStdString() + ": cannot render the PDF report");
+    if (!painter.begin(writer.get())) throw std::runtime_error("cannot render the PDF report");
     painter.setRenderHint(QPainter::Antialiasing);
     PdfFlow flow(writer.get(), &painter, d.footer, pages);
     for (std::size_t i = 0; i < d.blocks.size(); ++i)
       flow.add(d.blocks[i], i + 1 < d.blocks.size() ? &d.blocks[i + 1] : nullptr);
     flow.finish();
     painter.end();
-    layout.pages = flow.pages();
-    layout.charts = flow.placements();
+    if (layout) {
+      layout->pages = flow.pages();
+      layout->charts = flow.placements();
+    }
   }
-  io::writeFileAtomically(path.toStdString(), std::string(bytes.constData(), bytes.size()));
-  return layout;
+  return bytes;
 }
 
 QString toHtml(const Document& d) {

@@ -59,6 +59,9 @@ inline constexpr double kMarginMm = 18.0, kFooterFromBottomMm = 11.0;
 
 /// Writes the PDF to path (temporary name, then rename); throws std::runtime_error naming it.
 PdfLayout writePdf(const Document& document, const QString& path);
+/// The PDF's bytes (for a caller writing it with other files as one set); `layout` if given
+/// receives where everything landed.
+[[nodiscard]] QByteArray renderPdf(const Document& document, PdfLayout* layout = nullptr);
 [[nodiscard]] QString toHtml(const Document& document);
 
 /// Block constructors.

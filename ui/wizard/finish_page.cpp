@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QVBoxLayout>
+#include "core/io/atomic_write.h"
 #include "core/io/calibration_file.h"
 #include "ui/export_dialog.h"
 #include "ui/history_recording.h"
@@ -59,16 +60,37 @@ FinishPage::FinishPage(WizardState& state)
     const SessionFile session = sessionFromWizard(s_);
     if (session.calibration) showExportDialog(*session.calibration, tr("the wizard's fit"), this);
   });
-  connect(save_, &QPushButton::clicked, this, [this] {
-    const QString dir =
-        QFileDialog::getExistingDirectory(this, tr("Folder for the calibration and the report"));
+  connect(save_, &QPushButton::clicked, this, &FinishPage::saveWithDialogs);
+}
+
+QString FinishPage::savedText() const { return saved_->text(); }
+
+void FinishPage::saveWithDialogs() {
+  // A failed save (full disk, I/O error, no permission) leaves nothing of it behind and the
+  // wizard's results in memory, and offers another folder until one works or the user gives up.
+  QString start;
+  for (;;) {
+    const QString dir = QFileDialog::getExistingDirectory(
+        this, tr("Folder for the calibration and the report"), start);
     if (dir.isEmpty()) return;
     try {
       saveAll(dir);
+      return;
     } catch (const std::exception& e) {
-      QMessageBox::critical(this, tr("Saving failed"), QString::fromStdString(e.what()));
+      const QString reason = QString::fromStdString(e.what());
+      saved_->setText(tr("Not saved: %1").arg(reason));
+      QMessageBox box(QMessageBox::Critical, tr("Saving failed"),
+                      tr("Nothing was saved in %1: no file of this save is there, and files "
+                         "already there are unchanged. The wizard keeps its results.\n\n%2")
+                          .arg(dir, reason),
+                      QMessageBox::Cancel, this);
+      QAbstractButton* elsewhere =
+          box.addButton(tr("Save to another folder..."), QMessageBox::AcceptRole);
+      box.exec();
+      if (box.clickedButton() != elsewhere) return;
+      start = dir;
     }
-  });
+  }
 }
 
 void FinishPage::initializePage() {
@@ -127,19 +149,21 @@ QStringList FinishPage::saveAll(const QString& folder) {
   session.operatorName = operator_->text().toStdString();
   session.location = location_->text().toStdString();
   session.dateUtc = meta.dateUtc.toStdString();
+  // Rendered first, then written as one set: a full disk part way leaves none of them (a
+  // calibration without its session and report would be a record nobody can check).
+  std::vector<io::FileContent> files;
+  auto add = [&](const QString& suffix, std::string content) {
+    files.push_back({(base + suffix).toStdString(), std::move(content)});
+    written << base + suffix;
+  };
   // Verify only writes nothing but the record of the check: no calibration file to load.
-  if (session.calibration && s_.path != WizardPath::VerifyOnly) {
-    io::writeCalibrationFile((base + QStringLiteral("-calibration.json")).toStdString(),
-                             *session.calibration);
-    written << base + QStringLiteral("-calibration.json");
-  }
-  writeSessionFile((base + QStringLiteral("-session.json")).toStdString(), session);
-  written << base + QStringLiteral("-session.json");
-  writeReportHtml(base + QStringLiteral("-report.html"), s_, meta);
-  writeReportPdf(base + QStringLiteral("-report.pdf"), s_, meta);
-  writeReportJson(base + QStringLiteral("-report.json"), s_, meta);
-  written << base + QStringLiteral("-report.html") << base + QStringLiteral("-report.pdf")
-          << base + QStringLiteral("-report.json");
+  if (session.calibration && s_.path != WizardPath::VerifyOnly)
+    add(QStringLiteral("-calibration.json"), io::calibrationFileText(*session.calibration));
+  add(QStringLiteral("-session.json"), io::sessionFileText(session));
+  add(QStringLiteral("-report.html"), reportHtmlText(s_, meta));
+  add(QStringLiteral("-report.pdf"), reportPdfBytes(s_, meta));
+  add(QStringLiteral("-report.json"), reportJsonText(s_, meta));
+  io::writeFilesAtomically(files);
   saved_->setText(tr("Saved:\n%1").arg(written.join(QLatin1Char('\n'))));
   saved_->setText(saved_->text() + QLatin1Char('\n') +
                   recordWizardRun(s_, session, base + QStringLiteral("-report.pdf")));

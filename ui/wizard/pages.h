@@ -281,10 +281,15 @@ class FinishPage : public QWizardPage {
  public:
   explicit FinishPage(WizardState& state);
   void initializePage() override;
-  /// Writes calibration JSON, session JSON and the report (HTML, PDF, JSON) into `folder`.
+  /// Writes calibration JSON, session JSON and the report (HTML, PDF, JSON) into `folder`, all
+  /// or none (a failure throws naming the file and the reason; nothing of this save is left).
   QStringList saveAll(const QString& folder);
+  /// What the page shows under the buttons: the files saved, or why nothing was.
+  [[nodiscard]] QString savedText() const;
 
  private:
+  /// The save button: asks for a folder and saves; after a failure offers another folder.
+  void saveWithDialogs();
   WizardState& s_;
   QLineEdit* operator_;
   QLineEdit* location_;
