@@ -351,6 +351,20 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing was saved in %1: no file of this save is there, and files already there are unchanged. The wizard keeps its results.
+
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save to another folder...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>pass</source>
         <translation type="unfinished"></translation>
     </message>

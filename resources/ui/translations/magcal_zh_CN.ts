@@ -351,6 +351,22 @@
         <translation>保存失败</translation>
     </message>
     <message>
+        <source>Not saved: %1</source>
+        <translation>未保存：%1</translation>
+    </message>
+    <message>
+        <source>Nothing was saved in %1: no file of this save is there, and files already there are unchanged. The wizard keeps its results.
+
+%2</source>
+        <translation>%1 中未保存任何文件：本次保存的文件都不在那里，原有文件保持不变。向导保留其结果。
+
+%2</translation>
+    </message>
+    <message>
+        <source>Save to another folder...</source>
+        <translation>保存到其他文件夹...</translation>
+    </message>
+    <message>
         <source>pass</source>
         <translation>通过</translation>
     </message>
