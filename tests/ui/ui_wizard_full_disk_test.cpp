@@ -206,7 +206,9 @@ class WizardFullDiskTest : public QObject {
       } else if (suffix == QLatin1String("-session.json")) {
         const SessionFile saved = readSessionFile(path.toStdString());
         QCOMPARE(saved.raw.size(), state().raw.size());
+        QVERIFY(saved.raw == state().raw);
         QVERIFY(saved.calibration.has_value());
+        QCOMPARE(saved.operatorName, std::string("A. Technician"));  // typed on the page
       } else if (suffix == QLatin1String("-report.html")) {
         QVERIFY(bytes.trimmed().endsWith("</html>"));
       } else if (suffix == QLatin1String("-report.pdf")) {
@@ -288,7 +290,10 @@ class WizardFullDiskTest : public QObject {
     QVERIFY(finish_);
     auto* operatorName = finish_->findChildren<QLineEdit*>().value(0);
     QVERIFY(operatorName);
+    // Typed over what the last run left in the settings (Ctrl+A, then the name).
+    QTest::keyClick(operatorName, Qt::Key_A, Qt::ControlModifier);
     QTest::keyClicks(operatorName, QStringLiteral("A. Technician"));
+    QCOMPARE(operatorName->text(), QStringLiteral("A. Technician"));
   }
 
   // The save button onto a full disk: the session (the second file) finds no space after the
