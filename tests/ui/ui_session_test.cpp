@@ -11,6 +11,7 @@
 #include "core/calibration/fit.h"
 #include "core/common/input_error.h"
 #include "core/io/sha256.h"
+#include "ui/device_session.h"
 #include "ui/live_dashboard.h"
 #include "ui/main_window.h"
 #include "ui/point_cloud_view.h"
@@ -236,6 +237,34 @@ class SessionTest : public QObject {
     qInfo("wizard refit from the session: hard iron (%.3f, %.3f, %.3f)", refit.x(), refit.y(),
           refit.z());
     QVERIFY((refit - Eigen::Vector3d(12.5, -7.25, 30.0)).norm() < 0.2);
+    window.wizard()->close();
+  }
+
+  // A session recorded without a reference, continued while the demo's reference IMU streams:
+  // the session decides the path, so after the fit the wizard goes on to the magnetometer-only
+  // held-out check, not to the heading pages (the Connect page used to switch it).
+  void sessionWithoutReferenceStaysMagnetometerOnly() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("no_reference.json"));
+    SessionFile s = makeSession();
+    s.reference = {};
+    s.recording = {};
+    writeSessionFile(file.toStdString(), s);
+    MainWindowOptions options;
+    options.demo = true;
+    MainWindow window(options);
+    window.resize(1500, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(window.session()->isStreaming(DeviceRole::Reference), 10000);
+    window.openSession(file);
+    window.openWizard();
+    QVERIFY(window.wizard());
+    QCOMPARE(window.wizard()->currentId(), int(CalibrationWizard::Fit));
+    QTRY_VERIFY_WITH_TIMEOUT(window.wizard()->state().fit.has_value(), 30000);
+    QTest::qWait(500);  // status updates of both streams reach the wizard's pages
+    QCOMPARE(window.wizard()->state().path, WizardPath::MagnetometerOnly);
+    QCOMPARE(window.wizard()->nextId(), int(CalibrationWizard::MagValidate));
     window.wizard()->close();
   }
 };

@@ -120,7 +120,7 @@ void ConnectPage::refresh() {
   ahrs_->setStatus(s_.session->status(DeviceRole::Ahrs));
   reference_->setStatus(s_.session->status(DeviceRole::Reference));
   // Until the operator picks a path, the page follows the devices: the fullest path they allow.
-  if (!userChosePath_) {
+  if (!userChosePath_ && !s_.pathFromSession) {
     const WizardPath best = allows(WizardPath::WithReference)      ? WizardPath::WithReference
                             : allows(WizardPath::MagnetometerOnly) ? WizardPath::MagnetometerOnly
                                                                    : s_.path;

@@ -81,6 +81,7 @@ void restoreWizard(const SessionFile& s, WizardState& st) {
   // starts at the fit and goes on to the held-out check, not to the heading pages).
   st.path = s.reference.protocol.empty() && s.recording.t.empty() ? WizardPath::MagnetometerOnly
                                                                   : WizardPath::WithReference;
+  st.pathFromSession = true;
 }
 
 }  // namespace magcal::ui

@@ -51,6 +51,10 @@ enum class WizardPath {
 struct WizardState {
   DeviceSession* session = nullptr;
   WizardPath path = WizardPath::WithReference;
+  // Set when a session decided the path (restoreWizard): the Connect page then stops following
+  // the devices, so a session made without a reference stays magnetometer-only while a
+  // reference happens to stream.
+  bool pathFromSession = false;
   WizardSettings settings;
   ExpectedField expected;
   // Collect
