@@ -22,7 +22,7 @@ namespace {
 
 constexpr int kLabelFontPx = 13;
 // How far labels sit from the box, as a fraction of its largest span: clear of the lines at the
-// view's usual zoom (the camera fits the cloud), close enough to read as belonging to them.
+// view's usual zoom (the camera fits the box), close enough to read as belonging to them.
 constexpr double kLabelGap = 0.08;
 constexpr int kTitleFontPx = 14;
 
@@ -60,7 +60,6 @@ struct BoxAxes::Internals {
   std::array<vtkNew<vtkTextActor>, 3> titles;
   Bounds bounds{};
   int corner = 0;  // bit k set: the labelled corner is at the maximum of axis k
-  std::string unit;
 };
 
 BoxAxes::BoxAxes(vtkRenderer* renderer) : d_(std::make_unique<Internals>()) {
@@ -96,7 +95,6 @@ void BoxAxes::setBounds(const Bounds& bounds) {
 }
 
 void BoxAxes::setUnit(const std::string& unit) {
-  d_->unit = unit;
   static const char* const kNames[3] = {"X", "Y", "Z"};
   for (int a = 0; a < 3; ++a)
     d_->titles[static_cast<std::size_t>(a)]->SetInput(
