@@ -15,6 +15,8 @@ foreach(source ${ui_tests})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS gui RUN_SERIAL TRUE
     ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
 endforeach()
+# The soak test can sample the GUI thread's stack during a stall (MAGCAL_STALL_TRACE).
+target_sources(ui_live_soak_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/stall_sampler.cpp)
 # The report test runs `magcal report` (and simulate, fit) and renders its PDFs with pdftoppm.
 add_dependencies(ui_report_pdf_test magcal)
 # The export test compares the workstation's files with `magcal export`'s.

@@ -1,6 +1,6 @@
 // Live mode over a long run (issue 12 item 6): the workstation in demo mode with the simulated
-// AHRS at 100 Hz and the simulated reference IMU at 1 kHz, for MAGCAL_SOAK_SECONDS (skipped when unset; 20 s is a
-// quick check; the one-hour figure in docs/workstation.md comes from 3600). Every
+// AHRS at 100 Hz and the simulated reference IMU at 1 kHz, for MAGCAL_SOAK_SECONDS (skipped when
+// unset; 20 s is a quick check; the one-hour figure in docs/workstation.md comes from 3600). Every
 // kSampleEverySeconds it prints time, resident memory, sample counts and the longest event-loop
 // stall so far, and at the end asserts: no stall over kMaxStallMs, memory growth bounded, both
 // streams at their rates, no lost or corrupt frames.
@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
 
+#include "stall_sampler.h"
 #include "ui/device_session.h"
 #include "ui/live_dashboard.h"
 #include "ui/main_window.h"
@@ -106,8 +108,13 @@ class LiveSoakTest : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     // The start-up (window, VTK context, first frames) is not live mode: let it settle.
-    QTest::qWait(1000);
+    magcal::test::runEventLoopFor(1000);
 
+    // MAGCAL_STALL_TRACE=FILE: the call stacks of the GUI thread during each stall over 45 ms.
+    std::unique_ptr<magcal::test::StallSampler> sampler;
+    if (!qEnvironmentVariableIsEmpty("MAGCAL_STALL_TRACE"))
+      sampler =
+          std::make_unique<magcal::test::StallSampler>(qEnvironmentVariable("MAGCAL_STALL_TRACE"));
     magcal::test::StallMonitor whole, second;
     whole.start();
     std::vector<double> perSecondStallMs;
@@ -125,7 +132,7 @@ class LiveSoakTest : public QObject {
                 "reference", "paired", "stall_ms", "cpu_%", "gui_%", "load1");
     for (int s = 1; s <= static_cast<int>(seconds); ++s) {
       second.start();
-      QTest::qWait(std::max<qint64>(0, s * 1000 - clock.elapsed()));
+      magcal::test::runEventLoopFor(static_cast<int>(s * 1000 - clock.elapsed()));
       second.stop();
       perSecondStallMs.push_back(second.longestStallMs());
       const double rss = rssMiB();

@@ -3,11 +3,13 @@
 #include <QScreen>
 
 #include <QDir>
+#include <QEventLoop>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSet>
 #include <QStandardPaths>
 #include <QWidget>
+#include <algorithm>
 
 #include "ui/application_setup.h"
 
@@ -82,6 +84,12 @@ void StallMonitor::stop() {
   // The gap up to now counts too: a stall just before stop() is still a stall.
   longest_ = std::max(longest_, clock_.nsecsElapsed() - last_);
   timer_.stop();
+}
+
+void runEventLoopFor(int ms) {
+  QEventLoop loop;
+  QTimer::singleShot(std::max(0, ms), Qt::PreciseTimer, &loop, &QEventLoop::quit);
+  loop.exec();
 }
 
 int runTests(QObject* test, int argc, char** argv) {

@@ -26,6 +26,10 @@ int distinctColours(const QImage& image);
 /// texts are compared without their '&' shortcut markers.
 void clickMenu(QMainWindow& window, const QString& menuText, const QString& actionText);
 
+/// Runs the GUI thread's event loop for `ms`, as QApplication::exec() does: unlike QTest::qWait,
+/// which sleeps up to 10 ms whenever no event is pending, and so adds that to a timed stall.
+void runEventLoopFor(int ms);
+
 /// Measures the longest gap between 2 ms timer ticks on the GUI thread: how long the event loop
 /// was blocked (a blocked loop delays every repaint and input event by as much).
 class StallMonitor : public QObject {

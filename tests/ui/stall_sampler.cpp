@@ -1,0 +1,128 @@
+#include "stall_sampler.h"
+
+#include <execinfo.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+
+namespace magcal::test {
+namespace {
+
+// A tick is 2 ms apart; a frame of the live dashboard takes 20-30 ms (soak figures,
+// docs/workstation.md), so sampling starts only once a pass runs past most frames.
+constexpr long long kLateMs = 30;
+constexpr long long kSampleEveryMs = 3;
+constexpr double kReportMs = 45.0;  // just under the 50 ms limit
+constexpr int kMaxSamples = 64;     // 190 ms of stall at kSampleEveryMs
+constexpr int kMaxFrames = 48;
+
+struct Stack {
+  void* frames[kMaxFrames];
+  std::atomic<int> depth{-1};  // -1 until the handler has run
+  double lateMs = 0;
+  char state = '?';  // from /proc: R running, S/D waiting
+};
+Stack gStacks[kMaxSamples];
+std::atomic<int> gCurrent{0};
+
+void recordStack(int) {
+  Stack& s = gStacks[gCurrent.load()];
+  s.depth.store(backtrace(s.frames, kMaxFrames));
+}
+
+long long nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+char threadState(int tid) {
+  char path[64];
+  std::snprintf(path, sizeof path, "/proc/self/task/%d/stat", tid);
+  std::FILE* f = std::fopen(path, "r");
+  if (!f) return '?';
+  char line[512] = {};
+  const bool read = std::fgets(line, sizeof line, f) != nullptr;
+  std::fclose(f);
+  const char* rest = read ? std::strrchr(line, ')') : nullptr;
+  return rest && rest[1] == ' ' ? rest[2] : '?';
+}
+
+const int kSignal = SIGRTMIN + 5;
+
+}  // namespace
+
+StallSampler::StallSampler(const QString& path) {
+  out_ = std::fopen(path.toLocal8Bit().constData(), "a");
+  guiTid_ = static_cast<int>(syscall(SYS_gettid));
+  void* warm[4];
+  backtrace(warm, 4);  // loads the unwinder now, not inside the first signal
+  struct sigaction action {};
+  action.sa_handler = recordStack;
+  action.sa_flags = SA_RESTART;
+  sigemptyset(&action.sa_mask);
+  sigaction(kSignal, &action, nullptr);
+  startNs_ = nowNs();
+  lastTickNs_ = startNs_;
+  heartbeat_.setInterval(2);
+  heartbeat_.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&heartbeat_, &QTimer::timeout, this, [this] { lastTickNs_ = nowNs(); });
+  heartbeat_.start();
+  watcher_ = std::thread([this] { watch(); });
+}
+
+StallSampler::~StallSampler() {
+  stop_ = true;
+  watcher_.join();
+  signal(kSignal, SIG_DFL);
+  if (out_) std::fclose(out_);
+}
+
+void StallSampler::watch() {
+  int samples = 0;
+  long long stallTick = 0;  // the tick the current stall started after
+  while (!stop_) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(kSampleEveryMs));
+    const long long tick = lastTickNs_.load();
+    const double lateMs = (nowNs() - tick) / 1e6;
+    if (lateMs > kLateMs) {
+      if (tick != stallTick) samples = 0, stallTick = tick;
+      if (samples < kMaxSamples) sampleGuiThread(samples++, lateMs);
+    } else if (stallTick != 0 && tick != stallTick) {
+      // The loop ticked again: the stall lasted from stallTick to the first tick after it.
+      const double stallMs = (tick - stallTick) / 1e6;
+      if (stallMs > kReportMs) report(stallMs, (stallTick - startNs_) / 1e9, samples);
+      stallTick = 0, samples = 0;
+    }
+  }
+}
+
+void StallSampler::sampleGuiThread(int sampleIndex, double lateMs) {
+  Stack& s = gStacks[sampleIndex];
+  s.depth = -1;
+  s.lateMs = lateMs;
+  s.state = threadState(guiTid_);
+  gCurrent = sampleIndex;
+  syscall(SYS_tgkill, getpid(), guiTid_, kSignal);
+  // The handler runs as soon as the kernel schedules the GUI thread; wait for it briefly.
+  for (int i = 0; i < 20 && s.depth.load() < 0; ++i)
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+}
+
+void StallSampler::report(double stallMs, double atS, int samples) {
+  ++reported_;
+  if (!out_) return;
+  std::fprintf(out_, "=== stall %.1f ms at %.3f s, %d samples\n", stallMs, atS, samples);
+  for (int i = 0; i < samples; ++i) {
+    const Stack& s = gStacks[i];
+    std::fprintf(out_, "--- sample %d late %.1f ms state %c\n", i, s.lateMs, s.state);
+    std::fflush(out_);
+    if (s.depth > 0) backtrace_symbols_fd(s.frames, s.depth, fileno(out_));
+  }
+  std::fflush(out_);
+}
+
+}  // namespace magcal::test
