@@ -1,8 +1,9 @@
 # bench/: Google Benchmark programs, named bench_<area>, run by './magcal.sh bench'.
 file(GLOB MAGCAL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-# bench_view renders the 3-D view's VTK scene, so it exists only with the GUI.
+# bench_view renders the 3-D view's VTK scene and bench_charts the live charts, so they exist
+# only with the GUI.
 if(NOT TARGET magcal_ui)
-  list(FILTER MAGCAL_BENCH_SOURCES EXCLUDE REGEX "bench_view\\.cpp$")
+  list(FILTER MAGCAL_BENCH_SOURCES EXCLUDE REGEX "bench_(view|charts)\\.cpp$")
 endif()
 foreach(source ${MAGCAL_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -20,4 +21,5 @@ endforeach()
 if(TARGET magcal_ui)
   target_link_libraries(bench_view PRIVATE magcal_ui ${VTK_LIBRARIES})
   vtk_module_autoinit(TARGETS bench_view MODULES ${VTK_LIBRARIES})
+  target_link_libraries(bench_charts PRIVATE magcal_ui)
 endif()

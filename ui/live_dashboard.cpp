@@ -35,24 +35,28 @@ namespace {
 constexpr double kChartWindow = 60.0;   // s of history in the time charts
 constexpr double kPairTolerance = 0.1;  // s: reference samples further apart are not interpolated
 // The time charts draw at most one point per kChartSpacing per series: a 60 s window is then
-// 1200 points, two per pixel of a 600 px wide chart. Qt Charts recomputes every point of a
-// series (and a stroked outline of a line) at each 20 Hz update; at the 50 points/s per series
-// of the AHRS's every 2nd sample this alone kept the GUI thread ~35 % busy (perf, soak test).
-constexpr double kChartSpacing = 1.0 / 20.0;  // s
+// 600 points, one per pixel of a 600 px wide chart. Qt Charts recomputes every point of a series
+// (and a stroked outline of a line) at each update, so a refresh costs in proportion: with 0.05 s
+// (two points per pixel) one pass refreshing and painting the |B| and dip charts took 12.3 ms
+// mean, 18.9 ms p99 and 25.4 ms at most, with 0.1 s 6.9 / 9.4 / 13.7 ms (bench_charts,
+// BM_ChartPass, on a core of its own).
+constexpr double kChartSpacing = 1.0 / 10.0;  // s
 // "Error against heading" has heading, not time, on x: the newest kErrorScatterPoints pairs stay
 // and older ones are dropped. 5000 pairs are 100 s at the 50 Hz the pairing produces: more than
 // one full turntable sweep (12 steps of 5 s). Qt Charts draws each scatter point as its own
 // graphics item, so the bound is also what that tab costs to redraw.
 constexpr int kErrorScatterPoints = 5000;
-// One frame clock for the 3-D view and the charts: kLiveFrameMs apart each, the charts half a
-// period after the view, so no event-loop pass does both. Measured in ui_live_soak_test
-// (Xvfb + llvmpipe, 2 shared cores, docs/workstation.md "One-hour live run"): refreshing the two
-// visible charts costs ~4.4 ms of GUI-thread CPU, a 3-D render ~5.5 ms, each waiting 2-4 times as
-// long again for a core, llvmpipe's threads and the X server; the view's own 30 fps plus five
-// charts' unsynchronised 20 Hz timers had stacked several of those into one pass. 10 frames a
-// second still shows a 100 Hz stream moving smoothly enough to read |B|, dip and heading;
-// dragging the 3-D view renders through VTK's interactor at its own rate.
+// One frame clock for the 3-D view and the charts, kLiveFrameMs apart each: a pass renders the
+// view or refreshes one visible chart (a tab shows at most two), never two of them, so the
+// longest pass is the costliest single one. Measured in ui_live_soak_test (Xvfb + llvmpipe,
+// docs/workstation.md "One-hour live run"): the rare passes over 45 ms were chart refreshes whose
+// axis range change re-laid out the chart (tick labels, every series' geometry and outline).
+// Refreshing the |B| and dip charts one per pass instead of both together: mean 3.4 ms, p99 5.1,
+// at most 11.4 ms with kChartSpacing 0.1 s (bench_charts). 10 frames a second still shows a 100 Hz
+// stream moving smoothly enough to read |B|, dip and heading; dragging the 3-D view renders
+// through VTK's interactor at its own rate.
 constexpr int kLiveFrameMs = 100;
+constexpr int kFramePasses = 3;  // the view, then each of the (at most two) charts on screen
 }  // namespace
 
 LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairTolerance) {
@@ -175,13 +179,16 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
   view_->setExternalFrameClock(true);
   for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->setAutoRefresh(false);
   auto* frame = new QTimer(this);
-  frame->setInterval(kLiveFrameMs / 2);
-  connect(frame, &QTimer::timeout, this, [this, chartsTurn = false]() mutable {
-    chartsTurn = !chartsTurn;
-    if (chartsTurn)
-      for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->refresh();
-    else
+  frame->setInterval(kLiveFrameMs / kFramePasses);
+  connect(frame, &QTimer::timeout, this, [this, pass = 0]() mutable {
+    pass = (pass + 1) % kFramePasses;
+    if (pass == 0) {
       view_->renderPending();
+      return;
+    }
+    int shown = 0;  // the pass-th chart on screen, if there is one
+    for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_})
+      if (c->isVisible() && ++shown == pass) return c->refresh();
   });
   frame->start();
   setCalibration(calibration_, tr("none (identity)"));
