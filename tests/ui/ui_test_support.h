@@ -31,7 +31,9 @@ void clickMenu(QMainWindow& window, const QString& menuText, const QString& acti
 void runEventLoopFor(int ms);
 
 /// Measures the longest gap between 2 ms timer ticks on the GUI thread: how long the event loop
-/// was blocked (a blocked loop delays every repaint and input event by as much).
+/// was blocked (a blocked loop delays every repaint and input event by as much). While the test
+/// waits in QTest::qWait or QTRY_*, the figure includes up to 10 ms of their sleeping; wait with
+/// runEventLoopFor() where the stall itself is the result.
 class StallMonitor : public QObject {
  public:
   StallMonitor();
