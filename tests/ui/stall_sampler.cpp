@@ -23,7 +23,8 @@ struct Stack {
   void* frames[kMaxFrames];
   std::atomic<int> depth{-1};  // -1 until the handler has run
   double lateMs = 0;
-  char state = '?';  // from /proc: R running, S/D waiting
+  char state = '?';                       // from /proc: R running or runnable, S/D waiting
+  long long onCpuNs = 0, runQueueNs = 0;  // /proc schedstat: ran, and runnable but not running
 };
 Stack gStacks[kMaxSamples];
 std::atomic<int> gCurrent{0};
@@ -49,6 +50,16 @@ char threadState(int tid) {
   std::fclose(f);
   const char* rest = read ? std::strrchr(line, ')') : nullptr;
   return rest && rest[1] == ' ' ? rest[2] : '?';
+}
+
+// Time the thread has run on a CPU and waited for one while runnable (ns, since it started).
+void schedStat(int tid, long long& onCpuNs, long long& runQueueNs) {
+  char path[64];
+  std::snprintf(path, sizeof path, "/proc/self/task/%d/schedstat", tid);
+  std::FILE* f = std::fopen(path, "r");
+  if (!f) return;
+  if (std::fscanf(f, "%lld %lld", &onCpuNs, &runQueueNs) != 2) onCpuNs = runQueueNs = 0;
+  std::fclose(f);
 }
 
 const int kSignal = SIGRTMIN + 5;
@@ -105,6 +116,7 @@ void StallSampler::sampleGuiThread(int sampleIndex, double lateMs) {
   s.depth = -1;
   s.lateMs = lateMs;
   s.state = threadState(guiTid_);
+  schedStat(guiTid_, s.onCpuNs, s.runQueueNs);
   gCurrent = sampleIndex;
   syscall(SYS_tgkill, getpid(), guiTid_, kSignal);
   // The handler runs as soon as the kernel schedules the GUI thread; wait for it briefly.
@@ -118,7 +130,10 @@ void StallSampler::report(double stallMs, double atS, int samples) {
   std::fprintf(out_, "=== stall %.1f ms at %.3f s, %d samples\n", stallMs, atS, samples);
   for (int i = 0; i < samples; ++i) {
     const Stack& s = gStacks[i];
-    std::fprintf(out_, "--- sample %d late %.1f ms state %c\n", i, s.lateMs, s.state);
+    // CPU and run-queue time since the first sample: work of its own, or waiting for a core.
+    std::fprintf(out_, "--- sample %d late %.1f ms state %c on-cpu %+.1f ms run-queue %+.1f ms\n",
+                 i, s.lateMs, s.state, (s.onCpuNs - gStacks[0].onCpuNs) / 1e6,
+                 (s.runQueueNs - gStacks[0].runQueueNs) / 1e6);
     std::fflush(out_);
     if (s.depth > 0) backtrace_symbols_fd(s.frames, s.depth, fileno(out_));
   }

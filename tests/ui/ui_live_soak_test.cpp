@@ -128,8 +128,8 @@ class LiveSoakTest : public QObject {
         QByteArray("/proc/self/task/") + QByteArray::number(getpid()) + "/stat";
     double lastCpu = cpuSeconds("/proc/self/stat"), lastGuiCpu = cpuSeconds(guiStat.constData());
     double lastWall = 0;
-    std::printf("%8s %9s %12s %12s %10s %10s %8s %8s %6s\n", "time_s", "rss_MiB", "ahrs",
-                "reference", "paired", "stall_ms", "cpu_%", "gui_%", "load1");
+    std::printf("%8s %9s %12s %12s %10s %8s %10s %8s %8s %6s\n", "time_s", "rss_MiB", "ahrs",
+                "reference", "paired", "drawn", "stall_ms", "cpu_%", "gui_%", "load1");
     for (int s = 1; s <= static_cast<int>(seconds); ++s) {
       second.start();
       magcal::test::runEventLoopFor(static_cast<int>(s * 1000 - clock.elapsed()));
@@ -153,10 +153,11 @@ class LiveSoakTest : public QObject {
           if (std::fscanf(f, "%lf", &load1) != 1) load1 = 0;
           std::fclose(f);
         }
-        std::printf("%8d %9.1f %12llu %12llu %10zu %10.1f %8.0f %8.0f %6.1f\n", s, rss,
+        std::printf("%8d %9.1f %12llu %12llu %10zu %8zu %10.1f %8.0f %8.0f %6.1f\n", s, rss,
                     static_cast<unsigned long long>(ahrs.samples),
                     static_cast<unsigned long long>(ref.samples),
-                    window.dashboard()->pairedSamples(), longest,
+                    window.dashboard()->pairedSamples(),
+                    window.dashboard()->view()->drawnPointCount(), longest,
                     100 * (cpu - lastCpu) / (wall - lastWall),
                     100 * (guiCpu - lastGuiCpu) / (wall - lastWall), load1);
         lastCpu = cpu, lastGuiCpu = guiCpu, lastWall = wall;
