@@ -185,6 +185,7 @@ TiltTrack complementaryTilt(const std::vector<double>& t, const std::vector<Eige
   out.tilt.resize(n);
   out.verticalRateRadS.resize(n);
   out.converged.resize(n);
+  out.gyroBias = bias;
   for (std::size_t i = 0; i < n; ++i) {
     out.tilt[i] = tiltFromAccelerometer(-down[i]);
     out.verticalRateRadS[i] = (gyr[i] - bias[i]).dot(down[i]);

@@ -27,8 +27,9 @@ namespace magcal::heading {
 
 struct TiltTrack {
   std::vector<Tilt> tilt;
-  std::vector<double> verticalRateRadS;  ///< bias-corrected rate about world down (heading rate)
-  std::vector<bool> converged;           ///< false while the filter has not settled
+  std::vector<double> verticalRateRadS;   ///< bias-corrected rate about world down (heading rate)
+  std::vector<bool> converged;            ///< false while the filter has not settled
+  std::vector<Eigen::Vector3d> gyroBias;  ///< rad/s, body; empty if the source does not give it
 };
 
 /// A tilt source: times (s, ascending), gyro (rad/s, rate over the interval ending at the sample)

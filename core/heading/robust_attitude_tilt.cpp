@@ -55,6 +55,8 @@ TiltTrack combinedTilt(const std::vector<double>& t, const std::vector<Eigen::Ve
     out.tilt[i] = tiltFromAccelerometer(-down);
     out.converged[i] = out.converged[i] && robust.converged[i];
   }
+  if (options.velocity.weight > 0 && options.complementary.smooth)
+    out = velocityAidedTilt(t, gyr, acc, out, options.velocity);
   return out;
 }
 

@@ -8,6 +8,7 @@
 // is removed with a forward speed estimated from the turns.
 #include "core/heading/complementary_tilt.h"
 #include "core/heading/robust_attitude_options.h"
+#include "core/heading/velocity_aided_tilt.h"
 
 namespace magcal::heading {
 
@@ -44,6 +45,9 @@ struct CombinedTiltOptions {
   ComplementaryTiltOptions complementary;
   RobustTiltOptions robust;
   double robustWeight = 0.2;
+  /// Offline only (complementary.smooth): the average above refined by a bounded horizontal
+  /// velocity (velocity_aided_tilt.h); its weight there is velocity.weight (0 = off).
+  VelocityAidedTiltOptions velocity;
 };
 
 [[nodiscard]] TiltTrack combinedTilt(const std::vector<double>& t,

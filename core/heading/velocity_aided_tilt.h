@@ -1,0 +1,56 @@
+#pragma once
+// Tilt with a bounded horizontal velocity (offline, recordings): every accelerometer-based tilt
+// leans towards a sustained acceleration by about dv / (g tau), because over its time constant it
+// cannot tell a speed change from gravity leaking through a tilt error. Here the specific force is
+// rotated into an almost-inertial frame (the gyroscope alone, bias from `base`), integrated to a
+// velocity, and a linear Kalman smoother splits that velocity into a true velocity, modelled as
+// bounded and mean-reverting (Ornstein-Uhlenbeck: std `velocityStdMps`, correlation time
+// `velocityCorrelationS`), and the velocity leaked through the frame's tilt error (g x tilt
+// integrated, the tilt error drifting with the gyro's noise and residual bias). A speed change of
+// metres per second is then explained as velocity; only a velocity that keeps growing corrects
+// the tilt. No motion type and no speed is assumed.
+#include "core/heading/complementary_tilt.h"
+
+namespace magcal::heading {
+
+struct VelocityAidedTiltOptions {
+  /// m/s, stationary std of each horizontal velocity component, and s, its correlation time.
+  /// Chosen on family seeds 1-3 only (9 members x 300 s, tilt RMS against the truth, mean over
+  /// members; the combined tilt alone 0.155 deg): std 1/2/3 m/s x 3/10/30/60/120 s gave 0.066-0.112
+  /// deg, a plateau of 0.066-0.069 from 30 s on; then on the development pairs (train 1 judge 2,
+  /// 2 -> 3, 3 -> 1) 2 m/s with 30 s gave mean bar margin 0.368, worst 0.882 (60 s: 0.374, 0.941;
+  /// defaults without this stage 0.436, 0.989).
+  double velocityStdMps = 2.0;
+  double velocityCorrelationS = 30.0;
+  /// m/s: white noise on the integrated velocity (step and sway oscillations, which stay bounded).
+  /// 0.1-1 m/s changed the seeds 1-3 mean by < 0.001 deg.
+  double velocityNoiseMps = 0.3;
+  /// The velocity keeps its direction relative to the heading: a walker or a vehicle turning
+  /// carries its velocity round (the centripetal acceleration), so the prior holds the speed, not
+  /// the direction, and needs no forward axis. Off (velocity fixed in the almost-inertial frame),
+  /// the best was 0.139 deg (2 m/s, 3 s; brisk 0.197 against the combined tilt's 0.096).
+  bool velocityTurnsWithHeading = true;
+  /// rad/sqrt(s): gyro angle random walk per axis (how fast the frame's tilt error may wander).
+  /// Seeds 1-3 at 2 m/s, 60 s: 4.2e-4 0.066 deg, 2e-4 0.072, 1e-3 0.073, 2e-3 0.087.
+  double angleRandomWalk = 4.2e-4;
+  /// rad/s/sqrt(s): random walk of the residual gyro bias (1e-5: 0.067 instead of 0.066).
+  double biasRandomWalk = 1e-6;
+  double initialTiltStdRad = 0.035;   ///< 2 deg around the base tilt at the first sample
+  double initialBiasStdRadS = 0.002;  ///< 0.11 deg/s, residual after the base filter's bias
+  double gravity = 9.81;
+  /// Weight of this estimate in the output's direction of down (the rest: the base tilt), 0 = off.
+  /// On seeds 1-3 weight 1 is better than the base on every member (0.8: 0.072 mean, 1: 0.066 at
+  /// 60 s). Off by default: on the held-out family seeds the bar was met 8 / 7 / 8 times against
+  /// the defaults' 7 / 8 / 7, with warming 22 and vehicle 32 lost (docs/heading-and-network.md,
+  /// "Third attempt").
+  double weight = 0.0;
+};
+
+/// `base` (with its gyroBias) gives the initial tilt, the gyro bias and the converged flags.
+[[nodiscard]] TiltTrack velocityAidedTilt(const std::vector<double>& t,
+                                          const std::vector<Eigen::Vector3d>& gyr,
+                                          const std::vector<Eigen::Vector3d>& acc,
+                                          const TiltTrack& base,
+                                          const VelocityAidedTiltOptions& options = {});
+
+}  // namespace magcal::heading

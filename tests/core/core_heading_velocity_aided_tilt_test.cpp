@@ -1,0 +1,116 @@
+// The velocity-aided tilt (core/heading/velocity_aided_tilt.h, off by default): on a family seed
+// that played no part in choosing its constants (seeds 1-3 did), and on BROAD's real recordings,
+// where it must not diverge.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/heading/robust_attitude_tilt.h"
+#include "core/heading/velocity_aided_tilt.h"
+#include "core/simulation/motion_family.h"
+#include "core_heading_broad_trial.h"
+
+using namespace magcal;
+using namespace magcal::heading;
+
+namespace {
+
+constexpr std::uint64_t kHeldOutSeed = 42;
+constexpr double kDurationS = 300.0;
+constexpr double kSkipS = 15.0;  ///< start-up left out, as when the constants were chosen
+
+Eigen::Vector3d downOf(const Tilt& x) {
+  return {-std::sin(x.pitchRad), std::sin(x.rollRad) * std::cos(x.pitchRad),
+          std::cos(x.rollRad) * std::cos(x.pitchRad)};
+}
+
+TiltTrack combinedWithout(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                          const std::vector<Eigen::Vector3d>& acc) {
+  CombinedTiltOptions o;
+  o.velocity.weight = 0;
+  return combinedTilt(t, gyr, acc, o);
+}
+
+TiltTrack velocityAided(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
+                        const std::vector<Eigen::Vector3d>& acc, const TiltTrack& base) {
+  VelocityAidedTiltOptions o;
+  o.weight = 1;
+  return velocityAidedTilt(t, gyr, acc, base, o);
+}
+
+double tiltRmsDeg(const sim::HeadingScenario& s, const TiltTrack& track) {
+  double sq = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    if (!track.converged[i] || s.t[i] < kSkipS) continue;
+    const double er = track.tilt[i].rollRad * kDegPerRad - s.trueRollDeg[i];
+    const double ep = track.tilt[i].pitchRad * kDegPerRad - s.truePitchDeg[i];
+    sq += er * er + ep * ep;
+    n += 2;
+  }
+  return std::sqrt(sq / double(n));
+}
+
+}  // namespace
+
+// Measured on seed 42 (deg, combined -> velocity-aided): mean 0.169 -> 0.069, vehicle 0.582 ->
+// 0.093, mixed-linear 0.207 -> 0.078, every member lower.
+TEST(VelocityAidedTilt, SustainedAccelerationNoLongerTiltsItOnAHeldOutSeed) {
+  double sumBase = 0, sumAided = 0;
+  for (const sim::FamilyMember& m : sim::motionFamily()) {
+    const sim::HeadingScenario s = sim::simulateFamilyMember(m, kHeldOutSeed, kDurationS).scenario;
+    const TiltTrack base = combinedWithout(s.t, s.gyr, s.acc);
+    const TiltTrack aided = velocityAided(s.t, s.gyr, s.acc, base);
+    const double b = tiltRmsDeg(s, base), a = tiltRmsDeg(s, aided);
+    std::printf("%-18s tilt rms combined %.3f, velocity-aided %.3f deg\n", m.name.c_str(), b, a);
+    EXPECT_LT(a, b) << m.name;
+    EXPECT_LT(a, 0.15) << m.name;
+    sumBase += b, sumAided += a;
+  }
+  EXPECT_LT(sumAided, 0.5 * sumBase);
+}
+
+// Real recordings (hand-held rotation, translation, tapping, vibration, a magnet nearby): the angle
+// between the estimated and the optical reference's down over the movement phase. Measured RMS /
+// max, combined -> velocity-aided: 15 fast translation 6.69 / 12.1 -> 1.96 / 5.9; elsewhere
+// 0.67-3.86 RMS, at most 12.5 max (06, 930 deg/s rotation), against 0.79-6.81 / 16.6 combined.
+TEST(VelocityAidedTilt, NeverDivergesOnBroad) {
+  const char* const files[] = {"01_undisturbed_slow_rotation_A_28p57Hz.csv",
+                               "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv",
+                               "06_undisturbed_fast_rotation_A_28p57Hz.csv",
+                               "15_undisturbed_fast_translation_A_28p57Hz.csv",
+                               "26_disturbed_phone_vibration_A_28p57Hz.csv",
+                               "28_disturbed_stationary_magnet_A_28p57Hz.csv"};
+  for (const char* f : files) {
+    const test::BroadTrial b = test::readBroadTrial(f);
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> gyr, acc;
+    for (const auto& s : b.samples) t.push_back(s.t), gyr.push_back(s.gyr), acc.push_back(s.acc);
+    const TiltTrack base = combinedWithout(t, gyr, acc);
+    const TiltTrack aided = velocityAided(t, gyr, acc, base);
+    double sqBase = 0, sq = 0, mx = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (!b.evaluate[i] || !b.ref[i].coeffs().allFinite() || !base.converged[i]) continue;
+      // Reference down in the sensor's z-up frame, then in FRD.
+      const Eigen::Vector3d d = (b.ref[i].normalized().conjugate() * Eigen::Vector3d(0, 0, -1))
+                                    .cwiseProduct(Eigen::Vector3d(1, -1, -1));
+      auto angle = [&](const Tilt& x) {
+        return std::acos(std::clamp(d.dot(downOf(x)), -1.0, 1.0)) * kDegPerRad;
+      };
+      const double eb = angle(base.tilt[i]), ea = angle(aided.tilt[i]);
+      sqBase += eb * eb, sq += ea * ea, mx = std::max(mx, ea), ++n;
+    }
+    ASSERT_GT(n, 2000u) << f;
+    const double rmsBase = std::sqrt(sqBase / double(n)), rms = std::sqrt(sq / double(n));
+    std::printf("%.2s inclination rms combined %.3f, velocity-aided %.3f / max %.2f deg\n", f,
+                rmsBase, rms, mx);
+    EXPECT_LT(mx, 15.0) << f;  // no divergence: the combined tilt itself reaches 16.6 on 28
+    EXPECT_LT(rms, rmsBase + 1.0) << f;
+    if (std::string(f).rfind("15_", 0) == 0) {
+      EXPECT_LT(rms, 0.5 * rmsBase);  // fast translation: the case the velocity is there for
+    }
+  }
+}
