@@ -70,6 +70,12 @@ Tilt tiltFromAccelerometer(const Eigen::Vector3d& a) {
   return t;
 }
 
+Eigen::Vector3d downInBody(const Tilt& tilt) {
+  const double sr = std::sin(tilt.rollRad), cr = std::cos(tilt.rollRad);
+  const double sp = std::sin(tilt.pitchRad), cp = std::cos(tilt.pitchRad);
+  return {-sp, sr * cp, cr * cp};
+}
+
 double magneticHeadingDeg(const Eigen::Vector3d& m, const Tilt& tilt) {
   // Level the field with pitch and roll only: m_level = Ry(p) Rx(r) m = Rz(-psi) (H, 0, V).
   const Eigen::Vector3d level = (Eigen::AngleAxisd(tilt.pitchRad, Eigen::Vector3d::UnitY()) *

@@ -48,6 +48,10 @@ struct Tilt {
 /// accelerate).
 [[nodiscard]] Tilt tiltFromAccelerometer(const Eigen::Vector3d& accFrd);
 
+/// Unit vector of down in body FRD for a tilt: what an accelerometer at rest reads, negated and
+/// normalised (tiltFromAccelerometer(-downInBody(t)) gives t back).
+[[nodiscard]] Eigen::Vector3d downInBody(const Tilt& tilt);
+
 /// Tilt-compensated magnetic heading (deg, 0..360) from a calibrated field in FRD and the tilt.
 [[nodiscard]] double magneticHeadingDeg(const Eigen::Vector3d& magFrd, const Tilt& tilt);
 

@@ -32,16 +32,6 @@ TiltTrack robustTilt(const std::vector<double>& t, const std::vector<Eigen::Vect
   return out;
 }
 
-namespace {
-// Unit vector of down in body FRD for a tilt (what an accelerometer at rest reads, negated and
-// normalised).
-Eigen::Vector3d downOf(const Tilt& tilt) {
-  const double sr = std::sin(tilt.rollRad), cr = std::cos(tilt.rollRad);
-  const double sp = std::sin(tilt.pitchRad), cp = std::cos(tilt.pitchRad);
-  return {-sp, sr * cp, cr * cp};
-}
-}  // namespace
-
 TiltTrack combinedTilt(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
                        const std::vector<Eigen::Vector3d>& acc,
                        const CombinedTiltOptions& options) {
@@ -51,7 +41,7 @@ TiltTrack combinedTilt(const std::vector<double>& t, const std::vector<Eigen::Ve
   const TiltTrack robust = robustTilt(t, gyr, acc, options.robust);
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Eigen::Vector3d down =
-        ((1 - w) * downOf(out.tilt[i]) + w * downOf(robust.tilt[i])).normalized();
+        ((1 - w) * downInBody(out.tilt[i]) + w * downInBody(robust.tilt[i])).normalized();
     out.tilt[i] = tiltFromAccelerometer(-down);
     out.converged[i] = out.converged[i] && robust.converged[i];
   }

@@ -12,12 +12,6 @@ using Vec = Eigen::Matrix<double, kN, 1>;
 using Mat = Eigen::Matrix<double, kN, kN>;
 constexpr double kMaxStepS = 1.0;  ///< longer gaps are not integrated
 
-Eigen::Vector3d downOf(const Tilt& tilt) {
-  const double sr = std::sin(tilt.rollRad), cr = std::cos(tilt.rollRad);
-  const double sp = std::sin(tilt.pitchRad), cp = std::cos(tilt.pitchRad);
-  return {-sp, sr * cp, cr * cp};
-}
-
 }  // namespace
 
 TiltTrack velocityAidedTilt(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
@@ -112,7 +106,7 @@ TiltTrack velocityAidedTilt(const std::vector<double>& t, const std::vector<Eige
     const Eigen::Vector3d downInertial =
         Eigen::Vector3d::UnitZ() + phi.cross(Eigen::Vector3d::UnitZ());
     const Eigen::Vector3d down = (q[i].conjugate() * downInertial).normalized();
-    const Eigen::Vector3d mixed = (w * down + (1 - w) * downOf(base.tilt[i])).normalized();
+    const Eigen::Vector3d mixed = (w * down + (1 - w) * downInBody(base.tilt[i])).normalized();
     out.tilt[i] = tiltFromAccelerometer(-mixed);
   }
   return out;

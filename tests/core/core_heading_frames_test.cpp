@@ -40,6 +40,19 @@ TEST(HeadingFrames, AccelerometerTiltAndMagneticHeadingRecoverTheAttitude) {
       }
 }
 
+TEST(HeadingFrames, DownInBodyIsTheRotatedNedDown) {
+  for (double pitch : {-80.0, -25.0, 0.0, 12.0})
+    for (double roll : {-150.0, -30.0, 0.0, 8.0, 95.0}) {
+      const Tilt t{roll * kRadPerDeg, pitch * kRadPerDeg};
+      const auto q = fromEuler(1.0, t.pitchRad, t.rollRad);  // heading does not matter
+      const Eigen::Vector3d expected = q.conjugate() * Eigen::Vector3d::UnitZ();
+      EXPECT_LT((downInBody(t) - expected).norm(), 1e-12) << roll << " " << pitch;
+      const Tilt back = tiltFromAccelerometer(-downInBody(t));
+      EXPECT_NEAR(back.rollRad * kDegPerRad, roll, 1e-9);
+      EXPECT_NEAR(back.pitchRad * kDegPerRad, pitch, 1e-9);
+    }
+}
+
 TEST(HeadingFrames, LevelUnitReadsMinusGOnZ) {
   const Tilt t = tiltFromAccelerometer(Eigen::Vector3d(0, 0, -9.81));
   EXPECT_NEAR(t.rollRad, 0.0, 1e-12);
