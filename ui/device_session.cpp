@@ -8,6 +8,7 @@
 #include "device/recording/recorder.h"
 #include "device/recording/recording_reader.h"
 #include "ui/device_link.h"
+#include "ui/resident_memory.h"
 #include "ui/simulated_rig.h"
 
 namespace magcal::ui {
@@ -103,6 +104,8 @@ void DeviceSession::connectDevice(DeviceRole role, const DeviceChoice& choice) {
       link = openPortLink(choice);
     }
     attachRecorder(role);
+    // Live mode from here on: no page of the GUI's code may have to come back from disk.
+    keepTouchedPagesResident();
     s = link->status();
   } catch (const std::exception& e) {
     link.reset();
