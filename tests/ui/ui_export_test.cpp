@@ -142,9 +142,7 @@ class ExportTest : public QObject {
 
   void mainWindowExportsWhatTheCliWrites() {
     MainWindow window;
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1400, 900}));
     QVERIFY(!window.exportAction()->isEnabled());  // nothing loaded yet
 
     onNextModal<QFileDialog>(
@@ -250,9 +248,7 @@ class ExportTest : public QObject {
     state.expected.totalUt = state.fit->calibration.fieldStrength;
     FinishPage page(state);
     page.initializePage();
-    page.resize(900, 600);
-    page.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QVERIFY(magcal::test::showAndWaitExposed(page, {900, 600}));
     auto* button = page.findChild<QPushButton*>(QStringLiteral("finishExport"));
     QVERIFY(button && button->isVisible() && button->isEnabled());
     const QString target = dir_.filePath("finish.param");

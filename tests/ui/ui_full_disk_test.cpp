@@ -64,13 +64,8 @@ class FullDiskTest : public QObject {
     const QString good = dir + QStringLiteral("/full_disk_test_elsewhere.magrec");
     QFile::remove(full);
     QFile::remove(good);
-    MainWindowOptions options;
-    options.demo = true;
-    options.simulatedReferenceRateHz = 1000.0;  // fills the limit quickly
-    MainWindow window(options);
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    MainWindow window(magcal::test::demoOptions(1000.0));  // fills the limit quickly
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     LiveDashboard* dash = window.dashboard();
     DeviceSession* session = window.session();
     QTRY_VERIFY_WITH_TIMEOUT(
@@ -147,9 +142,7 @@ class FullDiskTest : public QObject {
     }
     writeSessionFile(opened.toStdString(), session);
     MainWindow window;
-    window.resize(1200, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1200, 800}));
     window.openSession(opened);
 
     QString failure;

@@ -84,12 +84,9 @@ class HistoryTest : public QObject {
   }
 
   void showsTableAndDriftOfOneDeviceAndRollsBack() {
-    MainWindowOptions options;
-    options.demo = true;  // the simulated AHRS is connected: rollback writes to it
-    MainWindow window(options);
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // The simulated AHRS is connected: rollback writes to it.
+    MainWindow window(magcal::test::demoOptions());
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1400, 900}));
     magcal::test::clickMenu(window, window.tr("Tools"), window.tr("History..."));
     QTRY_VERIFY(window.historyView() && window.historyView()->isVisible());
     HistoryView* view = window.historyView();

@@ -20,12 +20,8 @@ class LiveModeTest : public QObject {
   Q_OBJECT
  private slots:
   void streamsForSecondsWithStatistics() {
-    MainWindowOptions options;
-    options.demo = true;
-    MainWindow window(options);
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    MainWindow window(magcal::test::demoOptions());
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     // Gather the raw field while live, fit it with the core fitter, apply it to the dashboard.
     std::vector<Eigen::Vector3d> raw;
     std::vector<magcal::Sample> latest;

@@ -46,12 +46,8 @@ class LiveRecordTest : public QObject {
   void recordThenReplayGivesTheSameCountsAndStatistics() {
     const QString path = magcal::test::outputDir() + QStringLiteral("/live_record_test.magrec");
     QFile::remove(path);  // the recorder refuses to overwrite
-    MainWindowOptions options;
-    options.demo = true;
-    MainWindow window(options);
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    MainWindow window(magcal::test::demoOptions());
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     LiveDashboard* dash = window.dashboard();
     DeviceSession* session = window.session();
     QTRY_VERIFY_WITH_TIMEOUT(

@@ -97,9 +97,7 @@ class MainWindowTest : public QObject {
  private slots:
   void opensAndDrawsCalibratedCloud() {
     MainWindow window;
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     Truth truth;
     const auto samples = rotatingSamples(truth, 3000, 100.0, 100.0);
     window.dashboard()->addSamples(DeviceRole::Ahrs, samples);
@@ -118,12 +116,8 @@ class MainWindowTest : public QObject {
   }
 
   void demoShowsLiveDataWithoutAClick() {
-    MainWindowOptions options;
-    options.demo = true;
-    MainWindow window(options);
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    MainWindow window(magcal::test::demoOptions());
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     // Both simulated devices stream within seconds; the cloud and the paired heading error grow.
     QTRY_VERIFY_WITH_TIMEOUT(window.dashboard()->view()->pointCount() > 200, 10000);
     QTRY_VERIFY_WITH_TIMEOUT(window.dashboard()->pairedSamples() > 50, 10000);
@@ -146,9 +140,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(installTranslations(QStringLiteral("zh_CN")), QStringLiteral("zh_CN"));
     {
       MainWindow window;
-      window.resize(1500, 900);
-      window.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
       QCOMPARE(window.menuBar()->actions().first()->text(), QString::fromUtf8("文件(&F)"));
       QCOMPARE(window.panel(DeviceRole::Ahrs)->title(), QString::fromUtf8("待校准的 AHRS"));
       // Every menu and every entry in it (a menu left in English fails here).
@@ -230,9 +222,7 @@ class MainWindowTest : public QObject {
 
   void renderStaysFastWith100kPoints() {
     PointCloudView view;
-    view.resize(900, 700);
-    view.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QVERIFY(magcal::test::showAndWaitExposed(view, {900, 700}));
     Truth truth;
     const auto samples = rotatingSamples(truth, 100000, 0.0, 100.0);
     for (const auto& s : samples) view.appendRaw(*s.mag);

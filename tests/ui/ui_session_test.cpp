@@ -198,9 +198,7 @@ class SessionTest : public QObject {
     const SessionFile s = makeSession();
     writeSessionFile(first.toStdString(), s);
     MainWindow window;
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     window.openSession(first);
     QVERIFY(window.currentSession().has_value());
     QCOMPARE(window.dashboard()->view()->pointCount(), s.raw.size());
@@ -250,12 +248,8 @@ class SessionTest : public QObject {
     s.reference = {};
     s.recording = {};
     writeSessionFile(file.toStdString(), s);
-    MainWindowOptions options;
-    options.demo = true;
-    MainWindow window(options);
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    MainWindow window(magcal::test::demoOptions());
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     QTRY_VERIFY_WITH_TIMEOUT(window.session()->isStreaming(DeviceRole::Reference), 10000);
     window.openSession(file);
     window.openWizard();

@@ -15,6 +15,19 @@
 
 namespace magcal::test {
 
+magcal::ui::MainWindowOptions demoOptions(double referenceRateHz) {
+  magcal::ui::MainWindowOptions options;
+  options.demo = true;
+  options.simulatedReferenceRateHz = referenceRateHz;
+  return options;
+}
+
+bool showAndWaitExposed(QWidget& widget, QSize size) {
+  widget.resize(size);
+  widget.show();
+  return QTest::qWaitForWindowExposed(&widget);
+}
+
 QString outputDir() {
   QString base = qEnvironmentVariable("MAGCAL_TEST_OUTPUT");
   if (base.isEmpty()) base = QDir::tempPath() + QStringLiteral("/magcal-test-output");

@@ -9,11 +9,19 @@
 #include <QTimer>
 #include <QtTest>
 
+#include "ui/main_window.h"
 #include "ui/point_cloud_view.h"
 
 class QWidget;
 
 namespace magcal::test {
+
+/// Options of the workstation opened as `magcal-workstation --demo` does: both panels on the
+/// simulated devices; `referenceRateHz` 0 keeps the simulated reference's default rate.
+magcal::ui::MainWindowOptions demoOptions(double referenceRateHz = 0.0);
+/// Resizes and shows a top-level widget and waits until the window system has exposed it (what
+/// every GUI test does before it clicks); false if it never was.
+[[nodiscard]] bool showAndWaitExposed(QWidget& widget, QSize size);
 
 /// $MAGCAL_TEST_OUTPUT/ui (created), else a folder under the system temp dir.
 QString outputDir();

@@ -38,9 +38,7 @@ class UnplugTest : public QObject {
     DeviceSession session;
     CalibrationWizard wizard(&session, ExpectedField{50.0, 64.0, 3.0});
     wizard.state().settings.collectTarget = 300;
-    wizard.resize(1280, 860);
-    wizard.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+    QVERIFY(magcal::test::showAndWaitExposed(wizard, {1280, 860}));
     session.connectDevice(DeviceRole::Ahrs, {QStringLiteral("mahrs"), address, 115200});
     session.connectDevice(DeviceRole::Reference,
                           {QStringLiteral("xsens"), QStringLiteral("simulated"), 115200});
