@@ -2,6 +2,7 @@
 
 #include <execinfo.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -24,6 +25,7 @@ struct Stack {
   std::atomic<int> depth{-1};  // -1 until the handler has run
   double lateMs = 0;
   char state = '?';                       // from /proc: R running or runnable, S/D waiting
+  unsigned long long majorFaults = 0;     // pages the thread has read back from disk so far
   long long onCpuNs = 0, runQueueNs = 0;  // /proc schedstat: ran, and runnable but not running
 };
 Stack gStacks[kMaxSamples];
@@ -40,16 +42,21 @@ long long nowNs() {
       .count();
 }
 
-char threadState(int tid) {
+// The thread's state letter and its count of major page faults, from /proc/self/task/TID/stat.
+void threadStat(int tid, char& state, unsigned long long& majorFaults) {
   char path[64];
   std::snprintf(path, sizeof path, "/proc/self/task/%d/stat", tid);
+  state = '?';
   std::FILE* f = std::fopen(path, "r");
-  if (!f) return '?';
+  if (!f) return;
   char line[512] = {};
   const bool read = std::fgets(line, sizeof line, f) != nullptr;
   std::fclose(f);
-  const char* rest = read ? std::strrchr(line, ')') : nullptr;
-  return rest && rest[1] == ' ' ? rest[2] : '?';
+  const char* rest = read ? std::strrchr(line, ')') : nullptr;  // the name may hold spaces
+  if (!rest || rest[1] != ' ') return;
+  state = rest[2];
+  if (std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %llu", &majorFaults) != 1)
+    majorFaults = 0;
 }
 
 // Time the thread has run on a CPU and waited for one while runnable (ns, since it started).
@@ -63,6 +70,12 @@ void schedStat(int tid, long long& onCpuNs, long long& runQueueNs) {
 }
 
 const int kSignal = SIGRTMIN + 5;
+
+// Major page faults of the calling thread (a syscall of about a microsecond, cheap per tick).
+long threadMajorFaults() {
+  rusage usage{};
+  return getrusage(RUSAGE_THREAD, &usage) == 0 ? usage.ru_majflt : 0;
+}
 
 }  // namespace
 
@@ -80,7 +93,10 @@ StallSampler::StallSampler(const QString& path) {
   lastTickNs_ = startNs_;
   heartbeat_.setInterval(2);
   heartbeat_.setTimerType(Qt::PreciseTimer);
-  QObject::connect(&heartbeat_, &QTimer::timeout, this, [this] { lastTickNs_ = nowNs(); });
+  QObject::connect(&heartbeat_, &QTimer::timeout, this, [this] {
+    lastTickMajorFaults_ = threadMajorFaults();
+    lastTickNs_ = nowNs();
+  });
   heartbeat_.start();
   watcher_ = std::thread([this] { watch(); });
 }
@@ -95,17 +111,21 @@ StallSampler::~StallSampler() {
 void StallSampler::watch() {
   int samples = 0;
   long long stallTick = 0;  // the tick the current stall started after
+  long faultsAtStallStart = 0;
   while (!stop_) {
     std::this_thread::sleep_for(std::chrono::milliseconds(kSampleEveryMs));
     const long long tick = lastTickNs_.load();
     const double lateMs = (nowNs() - tick) / 1e6;
     if (lateMs > kLateMs) {
-      if (tick != stallTick) samples = 0, stallTick = tick;
+      if (tick != stallTick)
+        samples = 0, stallTick = tick, faultsAtStallStart = lastTickMajorFaults_.load();
       if (samples < kMaxSamples) sampleGuiThread(samples++, lateMs);
     } else if (stallTick != 0 && tick != stallTick) {
       // The loop ticked again: the stall lasted from stallTick to the first tick after it.
       const double stallMs = (tick - stallTick) / 1e6;
-      if (stallMs > kReportMs) report(stallMs, (stallTick - startNs_) / 1e9, samples);
+      if (stallMs > kReportMs)
+        report(stallMs, (stallTick - startNs_) / 1e9, samples,
+               lastTickMajorFaults_.load() - faultsAtStallStart);
       stallTick = 0, samples = 0;
     }
   }
@@ -115,7 +135,7 @@ void StallSampler::sampleGuiThread(int sampleIndex, double lateMs) {
   Stack& s = gStacks[sampleIndex];
   s.depth = -1;
   s.lateMs = lateMs;
-  s.state = threadState(guiTid_);
+  threadStat(guiTid_, s.state, s.majorFaults);
   schedStat(guiTid_, s.onCpuNs, s.runQueueNs);
   gCurrent = sampleIndex;
   syscall(SYS_tgkill, getpid(), guiTid_, kSignal);
@@ -124,16 +144,21 @@ void StallSampler::sampleGuiThread(int sampleIndex, double lateMs) {
     std::this_thread::sleep_for(std::chrono::microseconds(100));
 }
 
-void StallSampler::report(double stallMs, double atS, int samples) {
+void StallSampler::report(double stallMs, double atS, int samples, long majorFaults) {
   ++reported_;
   if (!out_) return;
-  std::fprintf(out_, "=== stall %.1f ms at %.3f s, %d samples\n", stallMs, atS, samples);
+  // Major faults are the GUI thread's own, from the last tick before the stall to the first after.
+  std::fprintf(out_, "=== stall %.1f ms at %.3f s, %d samples, %ld major page faults\n", stallMs,
+               atS, samples, majorFaults);
   for (int i = 0; i < samples; ++i) {
     const Stack& s = gStacks[i];
     // CPU and run-queue time since the first sample: work of its own, or waiting for a core.
-    std::fprintf(out_, "--- sample %d late %.1f ms state %c on-cpu %+.1f ms run-queue %+.1f ms\n",
+    std::fprintf(out_,
+                 "--- sample %d late %.1f ms state %c on-cpu %+.1f ms run-queue %+.1f ms "
+                 "major-faults %+lld\n",
                  i, s.lateMs, s.state, (s.onCpuNs - gStacks[0].onCpuNs) / 1e6,
-                 (s.runQueueNs - gStacks[0].runQueueNs) / 1e6);
+                 (s.runQueueNs - gStacks[0].runQueueNs) / 1e6,
+                 static_cast<long long>(s.majorFaults - gStacks[0].majorFaults));
     std::fflush(out_);
     if (s.depth > 0) backtrace_symbols_fd(s.frames, s.depth, fileno(out_));
   }

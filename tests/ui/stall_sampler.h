@@ -29,10 +29,11 @@ class StallSampler : public QObject {
  private:
   void watch();
   void sampleGuiThread(int sampleIndex, double lateMs);
-  void report(double stallMs, double atS, int samples);
+  void report(double stallMs, double atS, int samples, long majorFaults);
 
   QTimer heartbeat_;
   std::atomic<long long> lastTickNs_{0};
+  std::atomic<long> lastTickMajorFaults_{0};  // the GUI thread's, read at each tick
   std::atomic<bool> stop_{false};
   std::atomic<int> reported_{0};
   long long startNs_ = 0;

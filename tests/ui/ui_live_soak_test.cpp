@@ -16,6 +16,7 @@
 #include "ui/device_session.h"
 #include "ui/live_dashboard.h"
 #include "ui/main_window.h"
+#include "ui/resident_memory.h"
 #include "ui_test_support.h"
 
 using namespace magcal::ui;
@@ -75,6 +76,34 @@ double cpuSeconds(const char* statPath) {
   return static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK);
 }
 
+/// Major page faults (a page read back from disk) from a /proc stat file: the process, or the
+/// threads' sum. One in live mode is a stall of the thread that took it.
+unsigned long long majorFaults(const char* statPath) {
+  FILE* f = std::fopen(statPath, "r");
+  if (!f) return 0;
+  char line[1024] = {};
+  const bool read = std::fgets(line, sizeof line, f) != nullptr;
+  std::fclose(f);
+  const char* rest = read ? std::strrchr(line, ')') : nullptr;
+  unsigned long long majflt = 0;
+  if (!rest || std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %llu", &majflt) != 1)
+    return 0;
+  return majflt;
+}
+
+/// Major page faults of every process on the machine (/proc/vmstat pgmajfault): the X server and
+/// the compositor stall the GUI too when they take one.
+unsigned long long systemMajorFaults() {
+  FILE* f = std::fopen("/proc/vmstat", "r");
+  if (!f) return 0;
+  char name[64];
+  unsigned long long value = 0, found = 0;
+  while (std::fscanf(f, "%63s %llu", name, &value) == 2)
+    if (std::strcmp(name, "pgmajfault") == 0) found = value;
+  std::fclose(f);
+  return found;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -93,10 +122,7 @@ class LiveSoakTest : public QObject {
     if (qEnvironmentVariableIsEmpty("MAGCAL_SOAK_SECONDS"))
       QSKIP("soak runs only when MAGCAL_SOAK_SECONDS is set (e.g. 20, or 3600 for the hour)");
     const double seconds = soakSeconds();
-    MainWindowOptions options;
-    options.demo = true;
-    options.simulatedReferenceRateHz = kReferenceRateHz;
-    MainWindow window(options);
+    MainWindow window(magcal::test::demoOptions(kReferenceRateHz));
     // What reached the GUI thread, against what the readers decoded: a sample dropped between
     // them (a full reader queue) is a lost frame too.
     quint64 delivered[2] = {0, 0};
@@ -104,9 +130,7 @@ class LiveSoakTest : public QObject {
             [&](DeviceRole role, const std::vector<magcal::Sample>& samples) {
               delivered[role == DeviceRole::Ahrs ? 0 : 1] += samples.size();
             });
-    window.resize(1500, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(magcal::test::showAndWaitExposed(window, {1500, 900}));
     // The start-up (window, VTK context, first frames) is not live mode: let it settle.
     magcal::test::runEventLoopFor(1000);
 
@@ -128,8 +152,14 @@ class LiveSoakTest : public QObject {
         QByteArray("/proc/self/task/") + QByteArray::number(getpid()) + "/stat";
     double lastCpu = cpuSeconds("/proc/self/stat"), lastGuiCpu = cpuSeconds(guiStat.constData());
     double lastWall = 0;
-    std::printf("%8s %9s %12s %12s %10s %8s %10s %8s %8s %6s\n", "time_s", "rss_MiB", "ahrs",
-                "reference", "paired", "drawn", "stall_ms", "cpu_%", "gui_%", "load1");
+    unsigned long long lastMajor = majorFaults("/proc/self/stat"), majorInRun = 0;
+    unsigned long long lastSystemMajor = systemMajorFaults();
+    const auto lock = keepTouchedPagesResident();  // the session took it when it connected
+    std::printf("memory lock: %s (%s)\n", lock.outcome == ResidentLock::Locked ? "on" : "off",
+                lock.detail.c_str());
+    std::printf("%8s %9s %12s %12s %10s %8s %10s %8s %8s %6s %7s %7s\n", "time_s", "rss_MiB",
+                "ahrs", "reference", "paired", "drawn", "stall_ms", "cpu_%", "gui_%", "load1",
+                "majflt", "sys_maj");
     for (int s = 1; s <= static_cast<int>(seconds); ++s) {
       second.start();
       magcal::test::runEventLoopFor(static_cast<int>(s * 1000 - clock.elapsed()));
@@ -153,14 +183,19 @@ class LiveSoakTest : public QObject {
           if (std::fscanf(f, "%lf", &load1) != 1) load1 = 0;
           std::fclose(f);
         }
-        std::printf("%8d %9.1f %12llu %12llu %10zu %8zu %10.1f %8.0f %8.0f %6.1f\n", s, rss,
-                    static_cast<unsigned long long>(ahrs.samples),
+        const unsigned long long major = majorFaults("/proc/self/stat");
+        const unsigned long long systemMajor = systemMajorFaults();
+        majorInRun += major - lastMajor;
+        std::printf("%8d %9.1f %12llu %12llu %10zu %8zu %10.1f %8.0f %8.0f %6.1f %7llu %7llu\n", s,
+                    rss, static_cast<unsigned long long>(ahrs.samples),
                     static_cast<unsigned long long>(ref.samples),
                     window.dashboard()->pairedSamples(),
                     window.dashboard()->view()->drawnPointCount(), longest,
                     100 * (cpu - lastCpu) / (wall - lastWall),
-                    100 * (guiCpu - lastGuiCpu) / (wall - lastWall), load1);
-        lastCpu = cpu, lastGuiCpu = guiCpu, lastWall = wall;
+                    100 * (guiCpu - lastGuiCpu) / (wall - lastWall), load1, major - lastMajor,
+                    systemMajor - lastSystemMajor);
+        lastCpu = cpu, lastGuiCpu = guiCpu, lastWall = wall, lastMajor = major;
+        lastSystemMajor = systemMajor;
         std::fflush(stdout);
       }
     }
@@ -176,7 +211,7 @@ class LiveSoakTest : public QObject {
         "over the second half %.1f MiB = %.1f MiB/h); longest stall %.1f ms, per-second stall p50 "
         "%.1f "
         "p99 %.1f ms; AHRS %.1f Hz %llu samples (%llu lost, %llu bad); reference %.1f Hz %llu "
-        "samples (%llu lost, %llu bad); %zu paired\n",
+        "samples (%llu lost, %llu bad); %zu paired; %llu major page faults\n",
         elapsed, rssStart, rssAfterWarmUp, rssEnd, rssMax, growth,
         elapsed > warmUpEnd ? growth * 3600 / (elapsed - warmUpEnd) : 0.0, whole.longestStallMs(),
         percentile(perSecondStallMs, 0.5), percentile(perSecondStallMs, 0.99), ahrs.rateHz,
@@ -185,7 +220,8 @@ class LiveSoakTest : public QObject {
         static_cast<unsigned long long>(ahrs.checksumErrors), ref.rateHz,
         static_cast<unsigned long long>(ref.samples),
         static_cast<unsigned long long>(ref.lostFrames),
-        static_cast<unsigned long long>(ref.checksumErrors), window.dashboard()->pairedSamples());
+        static_cast<unsigned long long>(ref.checksumErrors), window.dashboard()->pairedSamples(),
+        majorInRun);
     std::fflush(stdout);
 
     QVERIFY2(whole.longestStallMs() <= kMaxStallMs,
