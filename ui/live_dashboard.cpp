@@ -177,7 +177,7 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
   connect(timer, &QTimer::timeout, this, &LiveDashboard::refreshRecordStatus);
   timer->start();
   view_->setExternalFrameClock(true);
-  for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->setAutoRefresh(false);
+  for (auto* c : allCharts()) c->setAutoRefresh(false);
   auto* frame = new QTimer(this);
   frame->setInterval(kLiveFrameMs / kFramePasses);
   connect(frame, &QTimer::timeout, this, [this, pass = 0]() mutable {
@@ -187,7 +187,7 @@ LiveDashboard::LiveDashboard(QWidget* parent) : QWidget(parent), pairing_(kPairT
       return;
     }
     int shown = 0;  // the pass-th chart on screen, if there is one
-    for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_})
+    for (auto* c : allCharts())
       if (c->isVisible() && ++shown == pass) return c->refresh();
   });
   frame->start();
@@ -226,7 +226,7 @@ void LiveDashboard::setExpectedField(const ExpectedField& field) {
 
 void LiveDashboard::clear() {
   view_->clear();
-  for (auto* c : {field_, dip_, heading_, error_, errorVsHeading_}) c->clearAll();
+  for (auto* c : allCharts()) c->clearAll();
   stats_.clear();
   t0_ = -1.0;
   ahrsCount_ = pairedCount_ = refCount_ = decimate_ = 0;

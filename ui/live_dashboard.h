@@ -3,6 +3,7 @@
 // calibration applied, the 3-D cloud, heading and heading error live, running statistics over a
 // window, error binned by heading, |B| and dip against the world magnetic model.
 #include <QWidget>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -82,6 +83,10 @@ class LiveDashboard : public QWidget {
   TimeChart* heading_;
   TimeChart* error_;
   TimeChart* errorVsHeading_;
+  /// The five charts in tab order: what the frame clock refreshes and Clear empties.
+  [[nodiscard]] std::array<TimeChart*, 5> allCharts() const {
+    return {field_, dip_, heading_, error_, errorVsHeading_};
+  }
   QTabWidget* tabs_;
   QLabel* summary_;
   QLabel* calibrationLabel_;
