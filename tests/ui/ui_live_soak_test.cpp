@@ -61,34 +61,26 @@ double rssMiB() {
   return n == 2 ? resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20) : 0;
 }
 
-/// CPU seconds (user + system) from a /proc stat file: the process, or one of its threads.
-double cpuSeconds(const char* statPath) {
+/// What the soak reads from a /proc stat file (the process's, or one thread's): CPU seconds (user +
+/// system) and major page faults (a page read back from disk: in live mode, a stall of the thread
+/// that took it).
+struct ProcStat {
+  double cpuSeconds = 0;
+  unsigned long long majorFaults = 0;
+};
+
+ProcStat readProcStat(const char* statPath) {
   FILE* f = std::fopen(statPath, "r");
-  if (!f) return 0;
+  if (!f) return {};
   char line[1024] = {};
   const bool read = std::fgets(line, sizeof line, f) != nullptr;
   std::fclose(f);
   const char* rest = read ? std::strrchr(line, ')') : nullptr;  // the name may hold spaces
-  unsigned long long utime = 0, stime = 0;
-  if (!rest || std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu",
-                           &utime, &stime) != 2)
-    return 0;
-  return static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK);
-}
-
-/// Major page faults (a page read back from disk) from a /proc stat file: the process, or the
-/// threads' sum. One in live mode is a stall of the thread that took it.
-unsigned long long majorFaults(const char* statPath) {
-  FILE* f = std::fopen(statPath, "r");
-  if (!f) return 0;
-  char line[1024] = {};
-  const bool read = std::fgets(line, sizeof line, f) != nullptr;
-  std::fclose(f);
-  const char* rest = read ? std::strrchr(line, ')') : nullptr;
-  unsigned long long majflt = 0;
-  if (!rest || std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %llu", &majflt) != 1)
-    return 0;
-  return majflt;
+  unsigned long long majflt = 0, utime = 0, stime = 0;
+  if (!rest || std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %llu %*u %llu %llu",
+                           &majflt, &utime, &stime) != 3)
+    return {};
+  return {static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK), majflt};
 }
 
 /// Major page faults of every process on the machine (/proc/vmstat pgmajfault): the X server and
@@ -150,9 +142,10 @@ class LiveSoakTest : public QObject {
     // core the machine's other processes hold.
     const QByteArray guiStat =
         QByteArray("/proc/self/task/") + QByteArray::number(getpid()) + "/stat";
-    double lastCpu = cpuSeconds("/proc/self/stat"), lastGuiCpu = cpuSeconds(guiStat.constData());
+    const ProcStat atStart = readProcStat("/proc/self/stat");
+    double lastCpu = atStart.cpuSeconds, lastGuiCpu = readProcStat(guiStat.constData()).cpuSeconds;
     double lastWall = 0;
-    unsigned long long lastMajor = majorFaults("/proc/self/stat"), majorInRun = 0;
+    unsigned long long lastMajor = atStart.majorFaults, majorInRun = 0;
     unsigned long long lastSystemMajor = systemMajorFaults();
     const auto lock = keepTouchedPagesResident();  // the session took it when it connected
     std::printf("memory lock: %s (%s)\n", lock.outcome == ResidentLock::Locked ? "on" : "off",
@@ -177,13 +170,15 @@ class LiveSoakTest : public QObject {
         // The whole-run monitor keeps running: it also sees a stall across two seconds.
         const double longest = whole.longestStallMs();
         const double wall = clock.elapsed() / 1000.0;
-        const double cpu = cpuSeconds("/proc/self/stat"), guiCpu = cpuSeconds(guiStat.constData());
+        const ProcStat process = readProcStat("/proc/self/stat");
+        const double cpu = process.cpuSeconds;
+        const double guiCpu = readProcStat(guiStat.constData()).cpuSeconds;
         double load1 = 0;
         if (FILE* f = std::fopen("/proc/loadavg", "r")) {
           if (std::fscanf(f, "%lf", &load1) != 1) load1 = 0;
           std::fclose(f);
         }
-        const unsigned long long major = majorFaults("/proc/self/stat");
+        const unsigned long long major = process.majorFaults;
         const unsigned long long systemMajor = systemMajorFaults();
         majorInRun += major - lastMajor;
         std::printf("%8d %9.1f %12llu %12llu %10zu %8zu %10.1f %8.0f %8.0f %6.1f %7llu %7llu\n", s,
