@@ -96,12 +96,10 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
   if (!haveGyro) ahrsRate = heading::headingRateDegS(rec.t, d.magneticHeadingDeg);
 
   if (o.alignTime) {
-    // A gyro sample is the rate over the interval that ends at its timestamp (that is how the
-    // filter integrates it), so its rate belongs to the middle of that interval.
-    std::vector<double> tRate = rec.t;
-    if (haveGyro)
-      for (std::size_t i = 1; i < n; ++i) tRate[i] = 0.5 * (rec.t[i - 1] + rec.t[i]);
-    d.alignment = heading::estimateOffset(tRate, ahrsRate, tRef,
+    // A gyro sample is the rate at its timestamp (a sampled MEMS gyro, as the tilt filters
+    // integrate it: attitude_steps.h, stepRates), and the heading rate from the field is a
+    // centred difference, so both rates belong to the sample's own time.
+    d.alignment = heading::estimateOffset(rec.t, ahrsRate, tRef,
                                           heading::headingRateDegS(tRef, ref), o.alignment);
     if (!d.alignment.valid) d.alignment.offsetS = 0.0;
   } else {

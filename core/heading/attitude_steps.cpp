@@ -28,6 +28,13 @@ Eigen::Quaterniond twoSampleStep(const Eigen::Vector3d& w0, const Eigen::Vector3
   return rotationStep(phi, 1.0);
 }
 
+std::vector<Eigen::Vector3d> stepRates(const std::vector<Eigen::Vector3d>& gyr) {
+  std::vector<Eigen::Vector3d> out(gyr.size());
+  for (std::size_t i = 0; i < gyr.size(); ++i)
+    out[i] = i == 0 ? gyr[0] : Eigen::Vector3d(0.5 * (gyr[i - 1] + gyr[i]));
+  return out;
+}
+
 Eigen::Quaterniond headingRotation(double rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()));
 }

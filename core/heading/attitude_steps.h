@@ -2,6 +2,7 @@
 // Small rotation steps shared by the real-time and offline robust attitude filter.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace magcal::heading {
 
@@ -20,6 +21,11 @@ namespace magcal::heading {
 /// (coning) drifts the heading.
 [[nodiscard]] Eigen::Quaterniond twoSampleStep(const Eigen::Vector3d& w0, const Eigen::Vector3d& w1,
                                                double dt);
+/// The rate over each step (t[i-1], t[i]] from gyro samples taken at the instants t[i], as the
+/// robust filter's two-sample step takes it to first order: the mean of the samples at the step's
+/// two ends (the first sample stands for its own step). A MEMS gyro samples its rate; taking the
+/// end sample for the whole step puts the attitude half a sample ahead of the accelerometer.
+[[nodiscard]] std::vector<Eigen::Vector3d> stepRates(const std::vector<Eigen::Vector3d>& gyr);
 /// Rotation about the vertical (z up) by angle rad.
 [[nodiscard]] Eigen::Quaterniond headingRotation(double rad);
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/heading/attitude_steps.h"
+
 namespace magcal::heading {
 namespace {
 
@@ -139,11 +141,12 @@ TiltTrack complementaryTilt(const std::vector<double>& t, const std::vector<Eige
   const std::size_t n = t.size();
   if (gyr.size() != n || acc.size() != n)
     throw std::invalid_argument("complementary tilt: t, gyr and acc differ in length");
+  const std::vector<Eigen::Vector3d> step = o.twoSampleIntegration ? stepRates(gyr) : gyr;
   TiltTrack out;
   if (n == 0) return out;
   const double duration = t.back() - t.front();
   std::vector<Eigen::Vector3d> down(n), bias(n);
-  const std::vector<double> w = turnWeights(t, gyr, acc, o, o.smooth);
+  const std::vector<double> w = turnWeights(t, step, acc, o, o.smooth);
   if (o.smooth) {
     // Backward from the end to converge the state at the start; forward from there; backward
     // again from the forward pass's end; average the last two.
@@ -151,12 +154,12 @@ TiltTrack complementaryTilt(const std::vector<double>& t, const std::vector<Eige
     std::vector<Eigen::Vector3d> ar(acc.rbegin(), acc.rend());
     for (double& v : tr) v = -v;
     const Gains g = piGains(o.timeConstantS);
-    const Pass settle = runBackward(t, gyr, acc, w, initialState(tr, ar), o, g);
+    const Pass settle = runBackward(t, step, acc, w, initialState(tr, ar), o, g);
     PassState start;
     start.down = settle.down.front();
     start.bias = settle.bias.front();
-    const Pass forward = runPass(t, gyr, acc, w, start, o, g);
-    const Pass backward = runBackward(t, gyr, acc, w, forward.end, o, g);
+    const Pass forward = runPass(t, step, acc, w, start, o, g);
+    const Pass backward = runBackward(t, step, acc, w, forward.end, o, g);
     for (std::size_t i = 0; i < n; ++i) {
       down[i] = (forward.down[i] + backward.down[i]).normalized();
       bias[i] = 0.5 * (forward.bias[i] + backward.bias[i]);
@@ -170,15 +173,16 @@ TiltTrack complementaryTilt(const std::vector<double>& t, const std::vector<Eige
       PassState a, b;
       a.down = down.front(), a.bias = mean;
       b.down = down.back(), b.bias = mean;
-      const Pass f2 = runPass(t, gyr, acc, w, a, o, fixed);
-      const Pass b2 = runBackward(t, gyr, acc, w, b, o, fixed);
+      const Pass f2 = runPass(t, step, acc, w, a, o, fixed);
+      const Pass b2 = runBackward(t, step, acc, w, b, o, fixed);
       for (std::size_t i = 0; i < n; ++i) {
         down[i] = (f2.down[i] + b2.down[i]).normalized();
         bias[i] = mean;
       }
     }
   } else {
-    const Pass forward = runPass(t, gyr, acc, w, initialState(t, acc), o, piGains(o.timeConstantS));
+    const Pass forward =
+        runPass(t, step, acc, w, initialState(t, acc), o, piGains(o.timeConstantS));
     down = forward.down;
     bias = forward.bias;
   }

@@ -68,6 +68,10 @@ struct ComplementaryTiltOptions {
   /// timeConstantS (0 s: 0.28 deg mean tilt RMS, 10 s: 0.23, 20 s: 0.27; longer integrates gyro
   /// noise and bias error).
   double refineTimeConstantS = 10.0;
+  /// The gyro samples are rates at their instants (a MEMS gyro's output): each step turns by the
+  /// mean of its two end samples (attitude_steps.h, stepRates). false: by the end sample alone,
+  /// which is exact only for a gyro that reports the mean rate over the interval.
+  bool twoSampleIntegration = true;
 };
 
 [[nodiscard]] TiltTrack complementaryTilt(const std::vector<double>& t,

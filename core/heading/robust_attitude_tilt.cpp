@@ -21,7 +21,9 @@ TiltTrack robustTilt(const std::vector<double>& t, const std::vector<Eigen::Vect
   out.tilt.resize(n);
   out.verticalRateRadS.resize(n);
   out.converged.resize(n);
+  out.gyroBias.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    out.gyroBias[i] = est[i].gyroBias;
     const Eigen::Vector3d downInBody = est[i].bodyToNed.conjugate() * Eigen::Vector3d::UnitZ();
     out.tilt[i] = est[i].tilt();
     out.verticalRateRadS[i] = (gyr[i] - est[i].gyroBias).dot(downInBody);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/heading/attitude_steps.h"
+
 namespace magcal::heading {
 namespace {
 
@@ -22,6 +24,7 @@ TiltTrack velocityAidedTilt(const std::vector<double>& t, const std::vector<Eige
     throw std::invalid_argument("velocityAidedTilt: inputs differ in length");
   TiltTrack out = base;
   if (n < 2) return out;
+  const std::vector<Eigen::Vector3d> step = o.twoSampleIntegration ? stepRates(gyr) : gyr;
   // Almost-inertial frame: the gyro alone from the base tilt at the first sample, heading 0.
   std::vector<Eigen::Quaterniond> q(n);
   std::vector<Eigen::Vector2d> V(n);  // integrated horizontal specific force, m/s
@@ -32,7 +35,7 @@ TiltTrack velocityAidedTilt(const std::vector<double>& t, const std::vector<Eige
     double dt = t[i] - t[i - 1];
     if (!(dt > 0 && dt < kMaxStepS)) dt = 0;
     dts[i] = dt;
-    const Eigen::Vector3d w = (gyr[i] - base.gyroBias[i]) * dt;
+    const Eigen::Vector3d w = (step[i] - base.gyroBias[i]) * dt;
     const double a = w.norm();
     q[i] = a > 0 ? (q[i - 1] * Eigen::Quaterniond(Eigen::AngleAxisd(a, w / a))).normalized()
                  : q[i - 1];

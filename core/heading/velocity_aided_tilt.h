@@ -38,12 +38,16 @@ struct VelocityAidedTiltOptions {
   double initialTiltStdRad = 0.035;   ///< 2 deg around the base tilt at the first sample
   double initialBiasStdRadS = 0.002;  ///< 0.11 deg/s, residual after the base filter's bias
   double gravity = 9.81;
+  /// As ComplementaryTiltOptions::twoSampleIntegration: each step turns by the mean of its two
+  /// end gyro samples.
+  bool twoSampleIntegration = true;
   /// Weight of this estimate in the output's direction of down (the rest: the base tilt), 0 = off.
   /// On seeds 1-3 weight 1 is better than the base on every member (0.8: 0.072 mean, 1: 0.066 at
-  /// 60 s). Off by default: on the held-out family seeds the bar was met 8 / 7 / 8 times against
-  /// the defaults' 7 / 8 / 7, with warming 22 and vehicle 32 lost (docs/heading-and-network.md,
-  /// "Third attempt").
-  double weight = 0.0;
+  /// 60 s). On by default since session 8, together with HeadingModelOptions::ensembleSize 3:
+  /// chosen on the development pairs of seeds 1-6 (`bench/family_margins --pairs dev6`: members
+  /// meeting the bar per pair 9 9 8 8 9 8 against 8 8 8 8 8 7 with neither), then run once on the
+  /// held-out seeds 12, 22, 32: 8 / 8 / 8 (docs/heading-and-network.md, "Fourth attempt").
+  double weight = 1.0;
 };
 
 /// `base` (with its gyroBias) gives the initial tilt, the gyro bias and the converged flags.

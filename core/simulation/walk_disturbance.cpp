@@ -64,14 +64,17 @@ HeadingScenario synthesize(const std::vector<double>& t,
     s.trueRollDeg.push_back(tilt.rollRad * kDegPerRad);
     s.truePitchDeg.push_back(tilt.pitchRad * kDegPerRad);
   }
+  // Body rate over the interval (t[a], t[b]].
+  auto intervalRate = [&](std::size_t a, std::size_t b) -> Eigen::Vector3d {
+    if (!(b > a && b < n && t[b] > t[a])) return Eigen::Vector3d::Zero();
+    const Eigen::AngleAxisd delta(attitude[a].conjugate() * attitude[b]);
+    return delta.axis() * delta.angle() / (t[b] - t[a]);
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    // Rate over the interval that ends at this sample, as a gyro integrating since the last one.
-    const std::size_t a = i == 0 ? 0 : i - 1, b = i == 0 ? std::min<std::size_t>(1, n - 1) : i;
-    Eigen::Vector3d rate = Eigen::Vector3d::Zero();
-    if (b > a && t[b] > t[a]) {
-      const Eigen::AngleAxisd delta(attitude[a].conjugate() * attitude[b]);
-      rate = delta.axis() * delta.angle() / (t[b] - t[a]);
-    }
+    const Eigen::Vector3d before = i > 0 ? intervalRate(i - 1, i) : intervalRate(0, 1);
+    const Eigen::Vector3d after = i + 1 < n ? intervalRate(i, i + 1) : before;
+    const Eigen::Vector3d rate =
+        noise.instantaneousGyro && i > 0 ? Eigen::Vector3d(0.5 * (before + after)) : before;
     s.gyr.push_back(rate + noise.gyroBias + noiseVec(noise.gyroNoise));
     const Eigen::Matrix3d rt = attitude[i].toRotationMatrix().transpose();
     const Eigen::Vector3d lin = linearAccNed.empty() ? Eigen::Vector3d::Zero() : linearAccNed[i];

@@ -49,6 +49,12 @@ struct SensorNoise {
   double accNoise = 0.15;                                           ///< m/s^2 per axis
   double gyroNoise = 0.003;                                         ///< rad/s per axis and sample
   Eigen::Vector3d gyroBias = Eigen::Vector3d(0.01, -0.008, 0.005);  ///< rad/s
+  /// The gyro reports the rate at the sample's instant, as a MEMS gyro sampled by an AHRS does
+  /// (BROAD's recordings, the MPU/LSM parts behind MotionCal): here the mean of the rates over the
+  /// intervals before and after it. false: the mean rate over the interval ending at the sample,
+  /// as an integrating gyro (delta angles) reports it; the simulations before session 8 did that,
+  /// which favoured filters that integrate the end sample over the whole step.
+  bool instantaneousGyro = true;
   double refHeadingNoiseDeg = 0.2;
   double fieldStrength = 50.0;  ///< uT
   double dipDeg = 60.0;
