@@ -23,3 +23,8 @@ if(TARGET magcal_ui)
   vtk_module_autoinit(TARGETS bench_view MODULES ${VTK_LIBRARIES})
   target_link_libraries(bench_charts PRIVATE magcal_ui)
 endif()
+# family_margins: the motion family's bar margins for one set of heading options (not a
+# benchmark; the tool every heading constant is chosen with, docs/heading-and-network.md).
+add_executable(family_margins ${CMAKE_CURRENT_SOURCE_DIR}/family_margins.cpp)
+target_include_directories(family_margins PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(family_margins PRIVATE magcal_core Threads::Threads)

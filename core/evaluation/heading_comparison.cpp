@@ -57,9 +57,13 @@ HeadingModels trainHeadingModels(const HeadingData& data, const neural::TimeSpli
   // starts from the classic correction instead of rediscovering it from random weights. The table
   // (5 coefficients) rather than the order-6 series: on held-out seeds of the motion family the
   // series also fits heading-correlated tilt errors of its own recording, the table less so.
-  m.network = neural::HeadingModel::train(
-      in, target, valIn, valTarget, o.network, &m.report,
-      o.networkOnDeviationTable ? m.deviationTable.coefficients() : std::vector<double>{});
+  using FirstStage = ComparisonOptions::FirstStage;
+  const std::vector<double> firstStage =
+      o.networkFirstStage == FirstStage::kDeviationTable ? m.deviationTable.coefficients()
+      : o.networkFirstStage == FirstStage::kFourier      ? m.fourier.coefficients()
+                                                         : std::vector<double>{};
+  m.network =
+      neural::HeadingModel::train(in, target, valIn, valTarget, o.network, &m.report, firstStage);
   return m;
 }
 

@@ -18,10 +18,11 @@ struct ComparisonOptions {
   int fourierOrder = 6;
   double fourierRidge = 1e-4;
   neural::HeadingModelOptions network;
-  /// The network learns the residual of the deviation table (its first stage) instead of the
-  /// whole correction; it falls back to the table alone when the residual does not help on the
-  /// validation blocks.
-  bool networkOnDeviationTable = true;
+  /// What the network learns the residual of (its first stage) instead of the whole correction;
+  /// it falls back to the first stage alone when the residual does not help on the validation
+  /// blocks.
+  enum class FirstStage { kNone, kDeviationTable, kFourier };
+  FirstStage networkFirstStage = FirstStage::kDeviationTable;
   neural::SplitOptions split;
   double blockS = 1.0;  ///< block length of the headline figures
 };

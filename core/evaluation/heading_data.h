@@ -8,8 +8,9 @@
 // AHRS timestamps.
 //
 // The default tilt source averages the complementary filter and the robust attitude filter's 6D
-// part (gyro and accelerometer only, no forward speed assumed), so the defaults hold for any
-// motion; the EKF presets remain as options.
+// part (gyro and accelerometer only, no forward speed assumed) and refines the average with a
+// bounded horizontal velocity (velocity_aided_tilt.h), so the defaults hold for any motion,
+// sustained accelerations included; the EKF presets remain as options.
 #include <Eigen/Core>
 #include <string>
 #include <vector>

@@ -46,7 +46,7 @@ struct CombinedTiltOptions {
   RobustTiltOptions robust;
   double robustWeight = 0.2;
   /// Offline only (complementary.smooth): the average above refined by a bounded horizontal
-  /// velocity (velocity_aided_tilt.h); its weight there is velocity.weight (0 = off).
+  /// velocity (velocity_aided_tilt.h); its weight there is velocity.weight (default 1, 0 = off).
   VelocityAidedTiltOptions velocity;
 };
 

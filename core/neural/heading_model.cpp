@@ -137,6 +137,10 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
   m.std_ = ((raw.colwise() - m.mean_).array().square().rowwise().mean()).sqrt();
   m.mean_.head<2>().setZero();
   m.std_.head<2>().setOnes();
+  if (m.useTilt_) {
+    m.std_[2] = std::max(m.std_[2], options.minTiltScaleRad);
+    m.std_[3] = std::max(m.std_[3], options.minTiltScaleRad);
+  }
   for (long i = 0; i < m.std_.size(); ++i)
     if (!(m.std_[i] > 1e-9)) m.std_[i] = 1.0;
   double var = 0;

@@ -34,17 +34,29 @@ struct HeadingModelOptions {
   /// Networks trained from different initial weights (seeds seed, seed + 1, ...) and averaged
   /// (one hidden layer only; deeper networks train one). The average is stored as one network
   /// with their hidden units side by side and the output weights divided by their number, so a
-  /// model file and the device array keep their form; the report is the last member's. 1 by
-  /// default: 3 was measured on the motion family (docs/heading-and-network.md) and lowered the
-  /// held-out bar margins by 3 % on average (seeds 12/22/32) without changing which members meet
-  /// the bar, at 2.5x the training time.
-  int ensembleSize = 1;
+  /// model file and the device array keep their form; the report is the last member's. 3 by
+  /// default (session 8), chosen with the velocity-aided tilt on the family's development pairs
+  /// of seeds 1-6: members meeting the bar per pair 9 9 8 8 9 8 with 3, 9 8 8 8 8 8 with 1 and
+  /// with 5 (`bench/family_margins --pairs dev6 --ensemble N`); it costs 2.5-3x the training time
+  /// of one network.
+  int ensembleSize = 3;
   /// With a first stage: the residual network is kept only when it removes more than this
   /// fraction of the first stage's validation MSE. 0: any improvement. 0.15 was tried on the
   /// motion family (seeds 11, 21, 31): it dropped the vehicle's residual on seed 11 (good) but not
   /// on seed 21 (where it did not transfer), and dropped a useful one on `warming` seed 31 (0.26 ->
   /// 0.35 deg held out), so it is not the default.
   double minResidualGain = 0.0;
+  /// rad: the smallest scale the roll and pitch inputs are standardised with (0: their training
+  /// std alone). Standardising by the training std made a drive with 1 deg of tilt spread see the
+  /// next drive's different mount offset (up to 8 deg) as 8 sigma, where the tanh network
+  /// extrapolates. 0.5 rad is above every family member's tilt spread (0.02-0.1 rad), so the tilt
+  /// enters in one physical unit everywhere. Chosen on the development pairs of seeds 1-6
+  /// (`bench/family_margins --pairs dev6 --min-tilt-scale S`; rule: every non-vehicle pair meets
+  /// the bar, then the lowest mean margin over all 54 pairs): 0 0.465 (47 of 48 non-vehicle
+  /// pairs met), 0.03 0.470, 0.06 0.467, 0.1 0.455, 0.15 0.444 (47 each), 0.25 0.433, 0.35 0.423,
+  /// 0.5 0.419, 1.0 0.423 (48 each). Held-out seeds 12, 22, 32, run once: 8 / 9 / 9 members meet
+  /// the bar (0: 8 / 8 / 8).
+  double minTiltScaleRad = 0.5;
   TrainOptions training;
 };
 

@@ -159,12 +159,11 @@ struct KnownMiss {
   double rmsDeg, maxDeg;
 };
 constexpr KnownMiss kKnownMisses[] = {
-    // Sustained acceleration (a vehicle, a walker changing pace) leaves 0.2-0.7 deg of tilt error
-    // that no mapping of the heading can undo; the network stays near the table there.
-    {"vehicle", 12, 1.315, 3.426},      {"vehicle", 22, 0.999, 2.635},
-    {"mixed-linear", 12, 0.335, 0.970},  // max 0.970 against 0.9x baseline 0.923
-    {"mixed-linear", 32, 0.375, 1.060},  // max 1.060 against the table's 1.048
-    {"hand-sway", 32, 0.317, 1.146},     // max 1.146 against 0.9x baseline 1.145
+    // The vehicle: with the velocity-aided tilt its tilt error is small (0.09 deg) and the
+    // deviation table nearly exact (0.23-0.35 deg); on this drive the network, trained on another,
+    // is level with the table, not 0.9x the baseline (docs/heading-and-network.md, "Fourth
+    // attempt").
+    {"vehicle", 12, 0.357, 0.875},  // rms 0.357 against 0.9x baseline 0.301 and the table's 0.348
 };
 
 const KnownMiss* knownMiss(const std::string& member, std::uint64_t judgeSeed) {
@@ -282,12 +281,12 @@ TEST(FamilyTable1, PaperWalkBesideTheWorstMember) {
   std::printf("\n| time offset found / truth | %.4f / %.4f s | | | | %.4f s | | | |\n",
               walk.timeOffsetS, walkJudge.referenceLagS, vehicle.timeOffsetS);
   // The paper's protocol with default options (no speed assumed): its street heading wanders at
-  // 4 deg/s at 1.4 m/s, a centripetal acceleration the default tilt cannot know (the EKF walking
-  // preset, which knows the speed, reaches the 0.25 / 0.8 bar: core_evaluation_walk_test). Here
-  // the family's bar: within 0.9x the Fourier baseline, never worse than the table.
+  // 4 deg/s at 1.4 m/s, a centripetal acceleration that the velocity-aided tilt explains as a
+  // velocity carried round with the heading. Measured 0.17 / 0.50 (the EKF walking preset, told
+  // the speed: 0.17 / 0.50 in core_evaluation_walk_test); the issue's 0.25 / 0.8 goal.
   const HeadingMetrics& net = walk.of("network");
-  EXPECT_LE(net.blocks.rmsDeg, kBaselineFactor * walk.of("fourier").blocks.rmsDeg);
-  EXPECT_LE(net.blocks.maxAbsDeg, kBaselineFactor * walk.of("fourier").blocks.maxAbsDeg);
+  EXPECT_LE(net.blocks.rmsDeg, kGoalRmsDeg);
+  EXPECT_LE(net.blocks.maxAbsDeg, kGoalMaxDeg);
   EXPECT_LE(net.blocks.maxAbsDeg, walk.of("deviation_table").blocks.maxAbsDeg);
   EXPECT_NEAR(walk.timeOffsetS, walkJudge.referenceLagS, kOffsetToleranceS);
   EXPECT_LT(vehicle.of("network").blocks.rmsDeg, vehicle.of("none").blocks.rmsDeg);

@@ -1,4 +1,4 @@
-// The velocity-aided tilt (core/heading/velocity_aided_tilt.h, off by default): on a family seed
+// The velocity-aided tilt (core/heading/velocity_aided_tilt.h, on by default offline): on a family seed
 // that played no part in choosing its constants (seeds 1-3 did), and on BROAD's real recordings,
 // where it must not diverge.
 #include <gtest/gtest.h>
