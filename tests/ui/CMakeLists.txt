@@ -16,7 +16,8 @@ foreach(source ${ui_tests})
     ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
 endforeach()
 # The soak test can sample the GUI thread's stack during a stall (MAGCAL_STALL_TRACE).
-target_sources(ui_live_soak_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/stall_sampler.cpp)
+target_sources(ui_live_soak_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/stall_sampler.cpp
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/proc_stat.cpp)
 # The report test runs `magcal report` (and simulate, fit) and renders its PDFs with pdftoppm.
 add_dependencies(ui_report_pdf_test magcal)
 # The export test compares the workstation's files with `magcal export`'s.

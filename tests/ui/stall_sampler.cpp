@@ -1,5 +1,7 @@
 #include "stall_sampler.h"
 
+#include "proc_stat.h"
+
 #include <execinfo.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -40,23 +42,6 @@ long long nowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-// The thread's state letter and its count of major page faults, from /proc/self/task/TID/stat.
-void threadStat(int tid, char& state, unsigned long long& majorFaults) {
-  char path[64];
-  std::snprintf(path, sizeof path, "/proc/self/task/%d/stat", tid);
-  state = '?';
-  std::FILE* f = std::fopen(path, "r");
-  if (!f) return;
-  char line[512] = {};
-  const bool read = std::fgets(line, sizeof line, f) != nullptr;
-  std::fclose(f);
-  const char* rest = read ? std::strrchr(line, ')') : nullptr;  // the name may hold spaces
-  if (!rest || rest[1] != ' ') return;
-  state = rest[2];
-  if (std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %llu", &majorFaults) != 1)
-    majorFaults = 0;
 }
 
 // Time the thread has run on a CPU and waited for one while runnable (ns, since it started).
@@ -135,7 +120,11 @@ void StallSampler::sampleGuiThread(int sampleIndex, double lateMs) {
   Stack& s = gStacks[sampleIndex];
   s.depth = -1;
   s.lateMs = lateMs;
-  threadStat(guiTid_, s.state, s.majorFaults);
+  char path[64];
+  std::snprintf(path, sizeof path, "/proc/self/task/%d/stat", guiTid_);
+  const ProcStat stat = readProcStat(path);
+  s.state = stat.state;
+  s.majorFaults = stat.majorFaults;
   schedStat(guiTid_, s.onCpuNs, s.runQueueNs);
   gCurrent = sampleIndex;
   syscall(SYS_tgkill, getpid(), guiTid_, kSignal);

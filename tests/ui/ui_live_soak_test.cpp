@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "proc_stat.h"
 #include "stall_sampler.h"
 #include "ui/device_session.h"
 #include "ui/live_dashboard.h"
@@ -20,6 +21,8 @@
 #include "ui_test_support.h"
 
 using namespace magcal::ui;
+using magcal::test::ProcStat;
+using magcal::test::readProcStat;
 
 namespace {
 
@@ -59,28 +62,6 @@ double rssMiB() {
   const int n = std::fscanf(f, "%ld %ld", &size, &resident);
   std::fclose(f);
   return n == 2 ? resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20) : 0;
-}
-
-/// What the soak reads from a /proc stat file (the process's, or one thread's): CPU seconds (user +
-/// system) and major page faults (a page read back from disk: in live mode, a stall of the thread
-/// that took it).
-struct ProcStat {
-  double cpuSeconds = 0;
-  unsigned long long majorFaults = 0;
-};
-
-ProcStat readProcStat(const char* statPath) {
-  FILE* f = std::fopen(statPath, "r");
-  if (!f) return {};
-  char line[1024] = {};
-  const bool read = std::fgets(line, sizeof line, f) != nullptr;
-  std::fclose(f);
-  const char* rest = read ? std::strrchr(line, ')') : nullptr;  // the name may hold spaces
-  unsigned long long majflt = 0, utime = 0, stime = 0;
-  if (!rest || std::sscanf(rest + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %llu %*u %llu %llu",
-                           &majflt, &utime, &stime) != 3)
-    return {};
-  return {static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK), majflt};
 }
 
 /// Major page faults of every process on the machine (/proc/vmstat pgmajfault): the X server and
