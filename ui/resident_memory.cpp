@@ -35,8 +35,7 @@ bool lockCannotExhaustLimit() {
 }
 
 ResidentLockResult lockOnce() {
-  const char* off = std::getenv("MAGCAL_NO_MEMORY_LOCK");
-  if (off && *off && std::strcmp(off, "0") != 0)
+  if (memoryLockTurnedOff())
     return {ResidentLock::NotPermitted, "turned off by MAGCAL_NO_MEMORY_LOCK"};
   if (!lockCannotExhaustLimit())
     return {ResidentLock::NotPermitted,
@@ -47,6 +46,11 @@ ResidentLockResult lockOnce() {
 }
 
 }  // namespace
+
+bool memoryLockTurnedOff() {
+  const char* off = std::getenv("MAGCAL_NO_MEMORY_LOCK");
+  return off && *off && std::strcmp(off, "0") != 0;
+}
 
 ResidentLockResult keepTouchedPagesResident() {
   static std::once_flag once;

@@ -26,4 +26,8 @@ struct ResidentLockResult {
 /// or allocated ahead. MAGCAL_NO_MEMORY_LOCK=1 turns it off (for measuring its effect).
 ResidentLockResult keepTouchedPagesResident();
 
+/// MAGCAL_NO_MEMORY_LOCK is set to anything but empty or "0" (the one rule the lock and its test
+/// read the variable by).
+bool memoryLockTurnedOff();
+
 }  // namespace magcal::ui

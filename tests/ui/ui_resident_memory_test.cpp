@@ -61,7 +61,7 @@ class ResidentMemoryTest : public QObject {
   void locksPagesAsTheyAreTouchedWherePermitted() {
     const auto result = keepTouchedPagesResident();
     qInfo("outcome %d: %s", static_cast<int>(result.outcome), result.detail.c_str());
-    if (!lockPermitted() || qEnvironmentVariableIntValue("MAGCAL_NO_MEMORY_LOCK") != 0) {
+    if (!lockPermitted() || magcal::ui::memoryLockTurnedOff()) {
       QCOMPARE(result.outcome, ResidentLock::NotPermitted);
       QVERIFY(!result.detail.empty());
       return;
