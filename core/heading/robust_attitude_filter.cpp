@@ -25,8 +25,8 @@ RobustAttitudeFilter::RobustAttitudeFilter(double periodS, RobustAttitudeOptions
       rest_(options, periodS_),
       bias_(options, periodS_),
       magDetector_(options, periodS_),
-      magGain_(options, periodS_),
-      speed_(options.forwardSpeed, periodS_) {}
+      speed_(options.forwardSpeed, periodS_),
+      magGain_(options, periodS_) {}
 
 double RobustAttitudeFilter::stepOf(double t) {
   double dt = periodS_;

@@ -255,8 +255,9 @@ TEST(HeadingModel, LearnsTheResidualOfAFirstStageAndDropsAUselessOne) {
     tableSq += std::pow(table(val[i].magneticHeadingDeg) - valTableOnly[i], 2);
   }
   EXPECT_LE(netSq, tableSq * (1 + 1e-9));
-  if (r2.stopReason.find("residual dropped") != std::string::npos)
+  if (r2.stopReason.find("residual dropped") != std::string::npos) {
     EXPECT_NEAR(plain.correctionDeg(val[0]), table(val[0].magneticHeadingDeg), 1e-9);
+  }
   EXPECT_THROW((void)HeadingModel::train(in, withTilt, val, valWithTilt, o, nullptr, {1.0, 2.0}),
                std::invalid_argument);
 }
