@@ -47,8 +47,8 @@ class LiveHeading {
   /// Forgets the tilt filter's state (a new stream, a gap in the data).
   void reset();
 
-  /// One AHRS sample (t in s, ascending; vectors body FRD; gyro rad/s over the interval ending
-  /// at t). Empty for a sample that cannot give a heading (not finite, zero, time going back)
+  /// One AHRS sample (t in s, ascending; vectors body FRD; gyro rad/s, the rate sampled at
+  /// t, which the robust filter's two-sample step integrates). Empty for a sample that cannot give a heading (not finite, zero, time going back)
   /// and for the samples with a gyro held until the period is known (periodS = 0). Use the
   /// device's clock when there is one: host arrival times bunch up (a fast replay delivers a
   /// whole recording at once) and the gyro is integrated over these steps. A clock that jumps

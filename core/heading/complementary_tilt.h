@@ -32,7 +32,7 @@ struct TiltTrack {
   std::vector<Eigen::Vector3d> gyroBias;  ///< rad/s, body; empty if the source does not give it
 };
 
-/// A tilt source: times (s, ascending), gyro (rad/s, rate over the interval ending at the sample)
+/// A tilt source: times (s, ascending), gyro (rad/s, the rate sampled at each time)
 /// and specific force (m/s^2), all body FRD, one output per sample.
 using TiltFilterFn =
     std::function<TiltTrack(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
