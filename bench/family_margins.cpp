@@ -1,15 +1,18 @@
 // The motion family's bar margins for one set of heading options: the tool behind every choice
-// of a heading constant (docs/heading-and-network.md, "How a heading constant is chosen").
+// of a heading constant (docs/heading-and-network.md, "Fourth attempt").
 //
-//   family_margins [--pairs dev|dev6|held] [--velocity-weight W] [--min-residual-gain G]
-//                  [--ensemble N] [--first-stage table|fourier|none] [--members a,b,...]
+//   family_margins [--pairs dev|dev6|held] [--velocity-weight W] [--ensemble N]
+//                  [--min-tilt-scale RAD] [--min-residual-gain G] [--tilt combined|robust|
+//                  complementary] [--robust-tau S] [--first-stage table|fourier|none]
+//                  [--members a,b,...]
 //
-// `dev` (default): train on seed 1 and judge seed 2, 2 -> 3, 3 -> 1, the only pairs a constant
-// may be chosen on (`dev6` adds 4 -> 5, 5 -> 6, 6 -> 4, seeds no constant was chosen on before
-// session 8). `held`: 11 -> 12, 21 -> 22, 31 -> 32, the family test's held-out seeds, to be
-// run once for a candidate chosen on `dev`. Same set-up and bar as core_evaluation_family_test
-// (600 s trains, 400 s judges). The margin of a pair is the largest ratio of the network's block
-// RMS or max to the limit it must stay under (<= 1 meets the bar).
+// `dev` (default): train on seed 1 and judge seed 2, 2 -> 3, 3 -> 1, pairs a constant may be
+// chosen on; `dev6` adds 4 -> 5, 5 -> 6, 6 -> 4 (seeds no constant was chosen on before session
+// 8). `held`: 11 -> 12, 21 -> 22, 31 -> 32, the family test's held-out seeds, to be run once for
+// a candidate chosen on the development pairs. Same set-up and bar as core_evaluation_family_test
+// (600 s trains, 400 s judges; its judgeBar and this barMargin must agree). The margin of a pair
+// is the largest ratio of the network's block RMS or max to the limit it must stay under (<= 1
+// meets the bar).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
