@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "core/evaluation/family_bar.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/simulation/motion_family.h"
 #include "core/simulation/walk_scenario.h"
@@ -31,25 +32,12 @@ namespace {
 constexpr double kTrainS = 600.0;                      ///< training seed: 600 s at 50 Hz
 constexpr double kJudgeS = 400.0;                      ///< held-out seed
 constexpr std::uint64_t kTrainSeeds[] = {11, 21, 31};  ///< each judged on the next seed
-constexpr double kGoalRmsDeg = 0.25, kGoalMaxDeg = 0.8, kBaselineFactor = 0.9;
-constexpr double kOffsetToleranceS = 0.002;  ///< issue 9: within 2 ms of the truth
+constexpr double kOffsetToleranceS = 0.002;            ///< issue 9: within 2 ms of the truth
 constexpr int kMembersRequired = 8;
 
 const char* const kMembers[] = {"spot-turns", "walk-turns",        "brisk",
                                 "slow-stops", "hand-sway",         "mixed-linear",
                                 "warming",    "slow-turns-strong", "vehicle"};
-
-HeadingRecording recordingOf(const sim::HeadingScenario& s) {
-  HeadingRecording r;
-  r.t = s.t;
-  r.mag = s.mag;
-  r.acc = s.acc;
-  r.gyr = s.gyr;
-  r.tRef = s.t;
-  r.refHeadingDeg = s.refHeadingDeg;
-  r.referenceName = "ref_heading_deg";
-  return r;
-}
 
 struct MemberResult {
   HeadingComparison held;
@@ -105,32 +93,14 @@ struct Verdict {
 };
 
 Verdict judgeBar(const MemberResult& r) {
-  const HeadingMetrics& net = r.held.of("network");
-  const HeadingMetrics& four = r.held.of("fourier");
-  const HeadingMetrics& table = r.held.of("deviation_table");
-  const double netRms = net.blocks.rmsDeg, netMax = net.blocks.maxAbsDeg;
-  const bool baselineReaches =
-      four.blocks.rmsDeg <= kGoalRmsDeg && four.blocks.maxAbsDeg <= kGoalMaxDeg;
-  const bool netReaches = netRms <= kGoalRmsDeg && netMax <= kGoalMaxDeg;
-  char b[160];
-  auto fail = [&](const char* what, double v, double limit) {
-    std::snprintf(b, sizeof b, "%s %.3f > %.3f", what, v, limit);
-    return Verdict{false, b};
-  };
-  if (baselineReaches && !netReaches)
-    return fail("goal not reached where the baseline does", netRms, kGoalRmsDeg);
-  if (!netReaches) {
-    if (netRms > kBaselineFactor * four.blocks.rmsDeg)
-      return fail("rms vs 0.9x baseline", netRms, kBaselineFactor * four.blocks.rmsDeg);
-    if (netMax > kBaselineFactor * four.blocks.maxAbsDeg)
-      return fail("max vs 0.9x baseline", netMax, kBaselineFactor * four.blocks.maxAbsDeg);
+  const BarJudgement bar = judgeFamilyBar(r.held);
+  if (!bar.met) return {false, bar.why};
+  const double offsetError = std::abs(r.offsetS - r.truthLagS);
+  if (offsetError > kOffsetToleranceS) {
+    char b[160];
+    std::snprintf(b, sizeof b, "offset error s %.4f > %.4f", offsetError, kOffsetToleranceS);
+    return {false, b};
   }
-  if (netRms > four.blocks.rmsDeg) return fail("rms vs baseline", netRms, four.blocks.rmsDeg);
-  if (netMax > four.blocks.maxAbsDeg) return fail("max vs baseline", netMax, four.blocks.maxAbsDeg);
-  if (netRms > table.blocks.rmsDeg) return fail("rms vs table", netRms, table.blocks.rmsDeg);
-  if (netMax > table.blocks.maxAbsDeg) return fail("max vs table", netMax, table.blocks.maxAbsDeg);
-  if (std::abs(r.offsetS - r.truthLagS) > kOffsetToleranceS)
-    return fail("offset error s", std::abs(r.offsetS - r.truthLagS), kOffsetToleranceS);
   return {};
 }
 
@@ -285,8 +255,8 @@ TEST(FamilyTable1, PaperWalkBesideTheWorstMember) {
   // velocity carried round with the heading. Measured 0.17 / 0.50 (the EKF walking preset, told
   // the speed: 0.17 / 0.50 in core_evaluation_walk_test); the issue's 0.25 / 0.8 goal.
   const HeadingMetrics& net = walk.of("network");
-  EXPECT_LE(net.blocks.rmsDeg, kGoalRmsDeg);
-  EXPECT_LE(net.blocks.maxAbsDeg, kGoalMaxDeg);
+  EXPECT_LE(net.blocks.rmsDeg, kBarGoalRmsDeg);
+  EXPECT_LE(net.blocks.maxAbsDeg, kBarGoalMaxDeg);
   EXPECT_LE(net.blocks.maxAbsDeg, walk.of("deviation_table").blocks.maxAbsDeg);
   EXPECT_NEAR(walk.timeOffsetS, walkJudge.referenceLagS, kOffsetToleranceS);
   EXPECT_LT(vehicle.of("network").blocks.rmsDeg, vehicle.of("none").blocks.rmsDeg);

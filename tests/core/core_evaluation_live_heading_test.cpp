@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/evaluation/family_bar.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/evaluation/live_heading.h"
 #include "core/heading/angles.h"
@@ -17,17 +18,6 @@ using namespace magcal;
 using namespace magcal::evaluation;
 
 namespace {
-
-HeadingRecording recordingOf(const sim::HeadingScenario& s) {
-  HeadingRecording r;
-  r.t = s.t;
-  r.mag = s.mag;
-  r.acc = s.acc;
-  r.gyr = s.gyr;
-  r.tRef = s.t;
-  r.refHeadingDeg = s.refHeadingDeg;
-  return r;
-}
 
 HeadingDataOptions realTimeRobust() {
   HeadingDataOptions o;

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/common/input_error.h"
+#include "core/evaluation/family_bar.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/simulation/turntable_scenario.h"
 #include "core/simulation/walk_scenario.h"
@@ -16,18 +17,6 @@ using namespace magcal;
 using namespace magcal::evaluation;
 
 namespace {
-
-HeadingRecording recordingOf(const sim::HeadingScenario& s) {
-  HeadingRecording r;
-  r.t = s.t;
-  r.mag = s.mag;
-  r.acc = s.acc;
-  r.gyr = s.gyr;
-  r.tRef = s.t;
-  r.refHeadingDeg = s.refHeadingDeg;
-  r.referenceName = "ref_heading_deg";
-  return r;
-}
 
 struct Outcome {
   HeadingComparison comparison;
