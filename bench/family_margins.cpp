@@ -4,13 +4,14 @@
 //   family_margins [--pairs dev|dev6|held] [--velocity-weight W] [--ensemble N]
 //                  [--min-tilt-scale RAD] [--min-residual-gain G] [--tilt combined|robust|
 //                  complementary] [--robust-tau S] [--first-stage table|fourier|none]
-//                  [--members a,b,...]
+//                  [--members a,b,...] [--arw-candidates A,B,...|none] [--arw A]
+//                  [--gyro-errors SCALE,CROSS]
 //
 // `dev` (default): train on seed 1 and judge seed 2, 2 -> 3, 3 -> 1, pairs a constant may be
 // chosen on; `dev6` adds 4 -> 5, 5 -> 6, 6 -> 4 (seeds no constant was chosen on before session
 // 8). `held`: 11 -> 12, 21 -> 22, 31 -> 32, the family test's held-out seeds, to be run once for
 // a candidate chosen on the development pairs. Same set-up and bar as core_evaluation_family_test
-// (600 s trains, 400 s judges; its judgeBar and this barMargin must agree). The margin of a pair
+// (600 s trains, 400 s judges; both judge with evaluation::judgeFamilyBar). The margin of a pair
 // is the largest ratio of the network's block RMS or max to the limit it must stay under (<= 1
 // meets the bar).
 #include <algorithm>
@@ -18,11 +19,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/evaluation/family_bar.h"
 #include "core/evaluation/heading_comparison.h"
 #include "core/simulation/motion_family.h"
 
@@ -32,13 +33,13 @@ using namespace magcal::evaluation;
 namespace {
 
 constexpr double kTrainS = 600.0, kJudgeS = 400.0;
-constexpr double kGoalRmsDeg = 0.25, kGoalMaxDeg = 0.8, kBaselineFactor = 0.9;
 
 struct Settings {
   std::string pairs = "dev";  ///< dev, dev6 (adds 4 -> 5, 5 -> 6, 6 -> 4) or held
   HeadingDataOptions data;
   ComparisonOptions comparison;
   std::vector<std::string> members;
+  sim::GyroErrorRanges gyroErrors;
 };
 
 struct PairResult {
@@ -50,38 +51,13 @@ struct PairResult {
   double margin = 0;
 };
 
-HeadingRecording recordingOf(const sim::HeadingScenario& s) {
-  HeadingRecording r;
-  r.t = s.t;
-  r.mag = s.mag;
-  r.acc = s.acc;
-  r.gyr = s.gyr;
-  r.tRef = s.t;
-  r.refHeadingDeg = s.refHeadingDeg;
-  r.referenceName = "ref_heading_deg";
-  return r;
-}
-
-/// The bar of core_evaluation_family_test as one number: <= 1 meets it.
-double barMargin(const HeadingComparison& c) {
-  const ErrorStats& net = c.of("network").blocks;
-  const ErrorStats& four = c.of("fourier").blocks;
-  const ErrorStats& table = c.of("deviation_table").blocks;
-  const double goal = std::max(net.rmsDeg / kGoalRmsDeg, net.maxAbsDeg / kGoalMaxDeg);
-  const bool baselineReaches = four.rmsDeg <= kGoalRmsDeg && four.maxAbsDeg <= kGoalMaxDeg;
-  const double versusBaseline = std::max(net.rmsDeg / (kBaselineFactor * four.rmsDeg),
-                                         net.maxAbsDeg / (kBaselineFactor * four.maxAbsDeg));
-  const double level = baselineReaches ? goal : std::min(goal, versusBaseline);
-  const double neverWorse = std::max({net.rmsDeg / four.rmsDeg, net.maxAbsDeg / four.maxAbsDeg,
-                                      net.rmsDeg / table.rmsDeg, net.maxAbsDeg / table.maxAbsDeg});
-  return std::max(level, neverWorse);
-}
-
 PairResult runPair(const Settings& s, const std::string& name, std::uint64_t trainSeed,
                    std::uint64_t judgeSeed) {
   const sim::FamilyMember& member = sim::familyMember(name);
-  const sim::FamilyScenario train = sim::simulateFamilyMember(member, trainSeed, kTrainS);
-  const sim::FamilyScenario judge = sim::simulateFamilyMember(member, judgeSeed, kJudgeS);
+  const sim::FamilyScenario train =
+      sim::simulateFamilyMember(member, trainSeed, kTrainS, 50.0, {}, s.gyroErrors);
+  const sim::FamilyScenario judge =
+      sim::simulateFamilyMember(member, judgeSeed, kJudgeS, 50.0, {}, s.gyroErrors);
   const HeadingData dTrain =
       prepareHeadingData(recordingOf(train.scenario), train.scenario.calibration, s.data);
   const HeadingData dJudge =
@@ -98,7 +74,7 @@ PairResult runPair(const Settings& s, const std::string& name, std::uint64_t tra
   r.held = compareHeadingMethods(dJudge, models, all);
   r.report = models.report;
   r.validation = compareHeadingMethods(dTrain, models, split.validation);
-  r.margin = barMargin(r.held);
+  r.margin = judgeFamilyBar(r.held).margin;
   return r;
 }
 
@@ -128,6 +104,16 @@ Settings parse(int argc, char** argv) {
                                                      : TiltSource::kCombined;
     else if (key == "--robust-tau")
       s.data.robust.filter.tauAccS = std::stod(value);
+    else if (key == "--arw-candidates") {
+      s.data.combined.velocity.angleRandomWalkCandidates.clear();
+      if (value != "none")
+        for (const std::string& item : splitList(value))
+          s.data.combined.velocity.angleRandomWalkCandidates.push_back(std::stod(item));
+    } else if (key == "--gyro-errors") {
+      const std::vector<std::string> v = splitList(value);
+      s.gyroErrors = {std::stod(v.at(0)), std::stod(v.at(1))};
+    } else if (key == "--arw")
+      s.data.combined.velocity.angleRandomWalk = std::stod(value);
     else if (key == "--min-tilt-scale")
       s.comparison.network.minTiltScaleRad = std::stod(value);
     else if (key == "--first-stage")

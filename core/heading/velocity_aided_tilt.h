@@ -9,6 +9,8 @@
 // integrated, the tilt error drifting with the gyro's noise and residual bias). A speed change of
 // metres per second is then explained as velocity; only a velocity that keeps growing corrects
 // the tilt. No motion type and no speed is assumed.
+#include <vector>
+
 #include "core/heading/complementary_tilt.h"
 
 namespace magcal::heading {
@@ -30,9 +32,19 @@ struct VelocityAidedTiltOptions {
   /// the direction, and needs no forward axis. Off (velocity fixed in the almost-inertial frame),
   /// the best was 0.139 deg (2 m/s, 3 s; brisk 0.197 against the combined tilt's 0.096).
   bool velocityTurnsWithHeading = true;
-  /// rad/sqrt(s): gyro angle random walk per axis (how fast the frame's tilt error may wander).
-  /// Seeds 1-3 at 2 m/s, 60 s: 4.2e-4 0.066 deg, 2e-4 0.072, 1e-3 0.073, 2e-3 0.087.
+  /// rad/sqrt(s): gyro angle random walk per axis (how fast the frame's tilt error may wander),
+  /// used when angleRandomWalkCandidates is empty. Seeds 1-3 at 2 m/s, 60 s: 4.2e-4 0.066 deg,
+  /// 2e-4 0.072, 1e-3 0.073, 2e-3 0.087 (an ideal simulated gyro).
   double angleRandomWalk = 4.2e-4;
+  /// Each is tried and the one under which the integrated specific force is most likely (the
+  /// filter's own marginal likelihood) is used: how far a real gyro's integration may be trusted
+  /// differs by sensor and motion. The grid is the family's value and steps of about 3 above it,
+  /// fixed before any figure was seen. BROAD inclination against the optical reference (deg RMS,
+  /// fixed 4.2e-4 -> this): 01 1.00 -> 0.61, 02 0.71 -> 0.55, 03 0.71 -> 0.64, 04 1.69 -> 0.89,
+  /// 06 1.75 -> 1.34, 10 0.49 -> 0.50, 15 1.63 -> 1.78, 24 1.53 -> 1.30, 26 1.13 -> 0.94, 28 3.12
+  /// -> 3.13 (a grid to 5e-2 instead: 15 2.92, 28 3.52). Family development pairs: mean bar margin
+  /// 0.343 -> 0.349, the same members met (it keeps the family's 4.2e-4 there).
+  std::vector<double> angleRandomWalkCandidates{4.2e-4, 1.3e-3, 4e-3, 1.2e-2};
   /// rad/s/sqrt(s): random walk of the residual gyro bias (1e-5: 0.067 instead of 0.066).
   double biasRandomWalk = 1e-6;
   double initialTiltStdRad = 0.035;   ///< 2 deg around the base tilt at the first sample

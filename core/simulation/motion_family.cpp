@@ -166,6 +166,18 @@ class SpeedProfile {
   double nextStop_ = 1e300, stopUntil_ = -1, nextChange_ = 1e300, nextPaceChange_ = 1e300;
 };
 
+Eigen::Matrix3d drawGyroResponse(const GyroErrorRanges& e, std::uint64_t seed,
+                                 const std::string& member) {
+  std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ull ^ std::hash<std::string>{}(member) ^ 0x67);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::Matrix3d response = Eigen::Matrix3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    response(r, r) += e.scale * unit(rng);
+    for (int c = r + 1; c < 3; ++c) response(r, c) = response(c, r) = e.crossAxis * unit(rng);
+  }
+  return response;
+}
+
 }  // namespace
 
 const std::vector<FamilyMember>& motionFamily() {
@@ -183,7 +195,7 @@ const FamilyMember& familyMember(const std::string& name) {
 }
 
 FamilyScenario simulateFamilyMember(const FamilyMember& m, std::uint64_t seed, double durationS,
-                                    double rateHz, SensorNoise noise) {
+                                    double rateHz, SensorNoise noise, GyroErrorRanges gyroErrors) {
   const double dt = 1.0 / rateHz;
   const std::size_t n = std::size_t(durationS * rateHz);
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull ^ std::hash<std::string>{}(m.name));
@@ -272,6 +284,7 @@ FamilyScenario simulateFamilyMember(const FamilyMember& m, std::uint64_t seed, d
       scale[i] = 1.0 + m.driftPerDegC * d.temperatureRiseC * (1.0 - std::exp(-ti / kWarmUpS));
   }
   noise.refHeadingNoiseDeg = d.refNoiseDeg;
+  noise.gyroResponse = drawGyroResponse(gyroErrors, seed, m.name);
   FamilyScenario out;
   out.draw = d;
   out.scenario = synthesize(t, attitude, acc, m.disturbance, noise, d.lagS, seed * 31 + 7, scale);

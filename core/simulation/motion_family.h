@@ -65,9 +65,21 @@ struct FamilyScenario {
 /// Throws std::invalid_argument listing the names when `name` is not a member.
 [[nodiscard]] const FamilyMember& familyMember(const std::string& name);
 
-/// `noise`: the sensors (its reference noise is replaced by the seed's draw).
+/// A gyro's linear errors, drawn per seed from their own generator (each seed's motion stays as it
+/// was): every scale factor 1 + U(-scale, scale), every symmetric cross-axis term
+/// U(-crossAxis, crossAxis). Zero (default): an ideal gyro, as the family's bar was established on.
+/// BROAD's gyros (against the optical reference): scale 0.990-0.999, symmetric cross-axis parts of
+/// a few 0.1 %, so {0.01, 0.005} is BROAD-like.
+struct GyroErrorRanges {
+  double scale = 0.0;
+  double crossAxis = 0.0;
+};
+
+/// `noise`: the sensors (its reference noise is replaced by the seed's draw, its gyro response by
+/// a draw from `gyroErrors`).
 [[nodiscard]] FamilyScenario simulateFamilyMember(const FamilyMember& member, std::uint64_t seed,
                                                   double durationS, double rateHz = 50.0,
-                                                  SensorNoise noise = {});
+                                                  SensorNoise noise = {},
+                                                  GyroErrorRanges gyroErrors = {});
 
 }  // namespace magcal::sim

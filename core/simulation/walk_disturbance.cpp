@@ -75,7 +75,7 @@ HeadingScenario synthesize(const std::vector<double>& t,
     const Eigen::Vector3d after = i + 1 < n ? intervalRate(i, i + 1) : before;
     const Eigen::Vector3d rate =
         noise.instantaneousGyro && i > 0 ? Eigen::Vector3d(0.5 * (before + after)) : before;
-    s.gyr.push_back(rate + noise.gyroBias + noiseVec(noise.gyroNoise));
+    s.gyr.push_back(noise.gyroResponse * rate + noise.gyroBias + noiseVec(noise.gyroNoise));
     const Eigen::Matrix3d rt = attitude[i].toRotationMatrix().transpose();
     const Eigen::Vector3d lin = linearAccNed.empty() ? Eigen::Vector3d::Zero() : linearAccNed[i];
     s.acc.push_back(rt * (lin - gravityNed) + noiseVec(noise.accNoise));

@@ -55,6 +55,8 @@ struct SensorNoise {
   /// as an integrating gyro (delta angles) reports it; the simulations before session 8 did that,
   /// which favoured filters that integrate the end sample over the whole step.
   bool instantaneousGyro = true;
+  /// The gyro reads gyroResponse * rate: scale factors on the diagonal, axis misalignment off it.
+  Eigen::Matrix3d gyroResponse = Eigen::Matrix3d::Identity();
   double refHeadingNoiseDeg = 0.2;
   double fieldStrength = 50.0;  ///< uT
   double dipDeg = 60.0;
