@@ -40,10 +40,11 @@ struct VelocityAidedTiltOptions {
   /// filter's own marginal likelihood) is used: how far a real gyro's integration may be trusted
   /// differs by sensor and motion. The grid is the family's value and steps of about 3 above it,
   /// fixed before any figure was seen. BROAD inclination against the optical reference (deg RMS,
-  /// fixed 4.2e-4 -> this): 01 1.00 -> 0.61, 02 0.71 -> 0.55, 03 0.71 -> 0.64, 04 1.69 -> 0.89,
-  /// 06 1.75 -> 1.34, 10 0.49 -> 0.50, 15 1.63 -> 1.78, 24 1.53 -> 1.30, 26 1.13 -> 0.94, 28 3.12
-  /// -> 3.13 (a grid to 5e-2 instead: 15 2.92, 28 3.52). Family development pairs: mean bar margin
-  /// 0.343 -> 0.349, the same members met (it keeps the family's 4.2e-4 there).
+  /// fixed 4.2e-4 -> this, both with feedback): 01 0.92 -> 0.53, 02 0.72 -> 0.55, 03 0.71 -> 0.64,
+  /// 04 1.66 -> 0.86, 06 1.80 -> 1.33, 10 0.49 -> 0.50, 15 1.71 -> 1.77, 24 1.55 -> 1.30, 26 1.13
+  /// -> 0.94, 28 2.57 -> 1.49 (a grid to 5e-2 instead, without feedback: 15 2.92, 28 3.52).
+  /// Family development pairs: mean bar margin 0.343 -> 0.349 (without feedback), the same
+  /// members met; it keeps the family's 4.2e-4 but on hand-sway.
   std::vector<double> angleRandomWalkCandidates{4.2e-4, 1.3e-3, 4e-3, 1.2e-2};
   /// rad/s/sqrt(s): random walk of the residual gyro bias (1e-5: 0.067 instead of 0.066).
   double biasRandomWalk = 1e-6;
@@ -53,6 +54,14 @@ struct VelocityAidedTiltOptions {
   /// As ComplementaryTiltOptions::twoSampleIntegration: each step turns by the mean of its two
   /// end gyro samples.
   bool twoSampleIntegration = true;
+  /// Put the filtered tilt error and residual bias into the frame after every update (an
+  /// error-state filter), so the linear error model holds however far the gyro's integration
+  /// strays. Off: the frame is the gyro alone, as before session 9. BROAD inclination, deg RMS
+  /// (off -> on, likelihood-chosen angle random walk): 28 3.13 -> 1.49 (violent motion, the
+  /// 28.57 Hz gyro picked from 285.7 Hz without an anti-alias filter), 01 0.61 -> 0.53, 04 0.89
+  /// -> 0.86, the other seven within 0.01. Family development pairs: mean margin 0.349 either
+  /// way, worst 0.919 -> 0.823.
+  bool feedback = true;
   /// Weight of this estimate in the output's direction of down (the rest: the base tilt), 0 = off.
   /// On seeds 1-3 weight 1 is better than the base on every member (0.8: 0.072 mean, 1: 0.066 at
   /// 60 s). On by default since session 8, together with HeadingModelOptions::ensembleSize 3:

@@ -133,7 +133,7 @@ constexpr KnownMiss kKnownMisses[] = {
     // deviation table nearly exact (0.23-0.35 deg); on this drive the network, trained on another,
     // is level with the table, not 0.9x the baseline (docs/heading-and-network.md, "Fourth
     // attempt").
-    {"vehicle", 12, 0.357, 0.875},  // rms 0.357 against 0.9x baseline 0.301 and the table's 0.348
+    {"vehicle", 12, 0.353, 0.955},  // rms 0.353 against 0.9x baseline 0.285 and the table's 0.330
 };
 
 const KnownMiss* knownMiss(const std::string& member, std::uint64_t judgeSeed) {

@@ -1,6 +1,6 @@
-// The velocity-aided tilt (core/heading/velocity_aided_tilt.h, on by default offline): on a family seed
-// that played no part in choosing its constants (seeds 1-3 did), and on BROAD's real recordings,
-// where it must not diverge.
+// The velocity-aided tilt (core/heading/velocity_aided_tilt.h, on by default offline): on a family
+// seed that played no part in choosing its constants (seeds 1-3 did), and on BROAD's real
+// recordings, where it must not diverge.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,8 +74,10 @@ TEST(VelocityAidedTilt, SustainedAccelerationNoLongerTiltsItOnAHeldOutSeed) {
 
 // Real recordings (hand-held rotation, translation, tapping, vibration, a magnet nearby): the angle
 // between the estimated and the optical reference's down over the movement phase. Measured RMS /
-// max, combined -> velocity-aided: 15 fast translation 6.69 / 12.1 -> 1.96 / 5.9; elsewhere
-// 0.67-3.86 RMS, at most 12.5 max (06, 930 deg/s rotation), against 0.79-6.81 / 16.6 combined.
+// max, combined -> velocity-aided (session 9: likelihood-chosen angle random walk, feedback):
+// 15 fast translation 6.85 -> 1.77 / 5.05; 28 10.77 -> 1.49 / 4.54; elsewhere 0.53-1.33 RMS, at
+// most 4.90 max (06, 930 deg/s rotation). Session 8 (fixed walk, no feedback): 0.67-3.86 RMS,
+// at most 12.5 max.
 TEST(VelocityAidedTilt, NeverDivergesOnBroad) {
   const char* const files[] = {"01_undisturbed_slow_rotation_A_28p57Hz.csv",
                                "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv",
@@ -107,10 +109,46 @@ TEST(VelocityAidedTilt, NeverDivergesOnBroad) {
     const double rmsBase = std::sqrt(sqBase / double(n)), rms = std::sqrt(sq / double(n));
     std::printf("%.2s inclination rms combined %.3f, velocity-aided %.3f / max %.2f deg\n", f,
                 rmsBase, rms, mx);
-    EXPECT_LT(mx, 15.0) << f;  // no divergence: the combined tilt itself reaches 16.6 on 28
+    EXPECT_LT(mx, 7.0) << f;  // no divergence (measured at most 5.05; session 8 12.5)
     EXPECT_LT(rms, rmsBase + 1.0) << f;
     if (std::string(f).rfind("15_", 0) == 0) {
       EXPECT_LT(rms, 0.5 * rmsBase);  // fast translation: the case the velocity is there for
     }
   }
+}
+
+// A gyro that loses a rotation (as BROAD 28's does in violent motion: its 28.57 Hz samples are
+// picked from 285.7 Hz without an anti-alias filter): 0.5 s of a spurious 0.7 rad/s about x, a
+// 20 deg error in the integrated frame. With feedback the filter puts its tilt estimate into the
+// frame after every update, so the error model stays linear and the tilt recovers; without it
+// the frame keeps the whole error and a small-angle model cannot remove it.
+TEST(VelocityAidedTilt, FeedbackRecoversFromARotationTheGyroLost) {
+  sim::HeadingScenario s =
+      sim::simulateFamilyMember(sim::familyMember("brisk"), kHeldOutSeed, 120.0).scenario;
+  constexpr double kBurstStartS = 60.0, kBurstS = 0.5, kBurstRadS = 0.7;
+  for (std::size_t i = 0; i < s.t.size(); ++i)
+    if (s.t[i] >= kBurstStartS && s.t[i] < kBurstStartS + kBurstS) s.gyr[i].x() += kBurstRadS;
+  const TiltTrack base = combinedWithout(s.t, s.gyr, s.acc);
+  VelocityAidedTiltOptions on, off;
+  off.feedback = false;
+  const TiltTrack withFeedback = velocityAidedTilt(s.t, s.gyr, s.acc, base, on);
+  const TiltTrack without = velocityAidedTilt(s.t, s.gyr, s.acc, base, off);
+  auto rmsAfter = [&](const TiltTrack& track, double fromS) {
+    double sq = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+      if (s.t[i] < fromS) continue;
+      const double er = track.tilt[i].rollRad * kDegPerRad - s.trueRollDeg[i];
+      const double ep = track.tilt[i].pitchRad * kDegPerRad - s.truePitchDeg[i];
+      sq += er * er + ep * ep, n += 2;
+    }
+    return std::sqrt(sq / double(n));
+  };
+  const double settleS = kBurstStartS + kBurstS + 10.0;
+  const double rmsOn = rmsAfter(withFeedback, settleS), rmsOff = rmsAfter(without, settleS);
+  const double beforeOn = rmsAfter(withFeedback, kSkipS);
+  std::printf("tilt rms from %.0f s: feedback %.3f, without %.3f deg (whole run with: %.3f)\n",
+              settleS, rmsOn, rmsOff, beforeOn);
+  EXPECT_LT(rmsOn, 0.3);            // measured 0.159
+  EXPECT_LT(rmsOn, 0.5 * rmsOff);  // without: 0.575
 }
