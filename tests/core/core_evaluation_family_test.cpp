@@ -252,7 +252,7 @@ TEST(FamilyTable1, PaperWalkBesideTheWorstMember) {
               walk.timeOffsetS, walkJudge.referenceLagS, vehicle.timeOffsetS);
   // The paper's protocol with default options (no speed assumed): its street heading wanders at
   // 4 deg/s at 1.4 m/s, a centripetal acceleration that the velocity-aided tilt explains as a
-  // velocity carried round with the heading. Measured 0.17 / 0.50 (the EKF walking preset, told
+  // velocity carried round with the heading. Measured 0.18 / 0.49 (the EKF walking preset, told
   // the speed: 0.17 / 0.50 in core_evaluation_walk_test); the 0.25 / 0.8 goal.
   const HeadingMetrics& net = walk.of("network");
   EXPECT_LE(net.blocks.rmsDeg, kBarGoalRmsDeg);
