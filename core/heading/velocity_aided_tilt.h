@@ -8,7 +8,10 @@
 // `velocityCorrelationS`), and the velocity leaked through the frame's tilt error (g x tilt
 // integrated, the tilt error drifting with the gyro's noise and residual bias). A speed change of
 // metres per second is then explained as velocity; only a velocity that keeps growing corrects
-// the tilt. No motion type and no speed is assumed.
+// the tilt. No motion type and no speed is assumed. Since session 9 the filter feeds its tilt and
+// bias estimates back into the frame after every update (an error-state filter), and the angle
+// random walk is chosen per recording by the filter's likelihood.
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "core/heading/complementary_tilt.h"
@@ -72,10 +75,54 @@ struct VelocityAidedTiltOptions {
 };
 
 /// `base` (with its gyroBias) gives the initial tilt, the gyro bias and the converged flags.
+/// Offline: the forward filter of VelocityAidedTiltFilter, then a Rauch-Tung-Striebel smoother.
 [[nodiscard]] TiltTrack velocityAidedTilt(const std::vector<double>& t,
                                           const std::vector<Eigen::Vector3d>& gyr,
                                           const std::vector<Eigen::Vector3d>& acc,
                                           const TiltTrack& base,
                                           const VelocityAidedTiltOptions& options = {});
+
+/// The forward (causal) filter for one angle random walk, one sample at a time: the step of
+/// velocityAidedTilt's forward pass. Its own causal tilt (the frame after each
+/// update) is not used for the live path: after the real-time robust filter, with one filter per
+/// candidate walk and the likeliest one's tilt, it was worse than the robust filter alone on all
+/// ten BROAD trials (inclination 0.47-2.02 -> 0.70-2.26 deg) and on seven of nine family members
+/// (held-out seed 42, 0.24-0.35 -> 0.35-0.49 deg; better only on the vehicle 1.59 -> 0.85 and
+/// mixed-linear 0.65 -> 0.54).
+class VelocityAidedTiltFilter {
+ public:
+  static constexpr int kStates = 9;  ///< v (2), leaked velocity D (2), tilt error (2), bias (3)
+  using Vec = Eigen::Matrix<double, kStates, 1>;
+  using Mat = Eigen::Matrix<double, kStates, kStates>;
+  /// What one update did, for the smoother.
+  struct Step {
+    Mat F = Mat::Identity();  ///< transition from the previous sample (identity at the first)
+    Vec xp = Vec::Zero(), xf = Vec::Zero();  ///< predicted; filtered after the reset
+    Mat Pp = Mat::Zero(), Pf = Mat::Zero();
+    Vec injected = Vec::Zero();  ///< what the reset moved into the frame
+    Eigen::Quaterniond frame = Eigen::Quaterniond::Identity();  ///< body to frame, after it
+  };
+
+  VelocityAidedTiltFilter(const VelocityAidedTiltOptions& options, double angleRandomWalk);
+  /// One sample: `stepRate` the rate the step from the previous sample turns by (stepRates),
+  /// `baseTilt` starts the frame at the first sample, `baseBias` the base filter's gyro bias.
+  void update(double t, const Eigen::Vector3d& stepRate, const Eigen::Vector3d& acc,
+              const Tilt& baseTilt, const Eigen::Vector3d& baseBias);
+  [[nodiscard]] const Step& lastStep() const { return step_; }
+  [[nodiscard]] double logLikelihood() const { return logLikelihood_; }
+
+ private:
+  VelocityAidedTiltOptions o_;
+  double angleRandomWalk_;
+  bool started_ = false;
+  double lastT_ = 0;
+  Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector2d V_ = Eigen::Vector2d::Zero();  ///< integrated horizontal specific force, m/s
+  Eigen::Vector3d fedBias_ = Eigen::Vector3d::Zero();
+  Vec x_ = Vec::Zero();
+  Mat P_ = Mat::Zero();
+  double logLikelihood_ = 0;
+  Step step_;
+};
 
 }  // namespace magcal::heading
