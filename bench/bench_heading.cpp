@@ -1,15 +1,18 @@
 // Heading engine speed: training the BP network (goal: 1-10-1 and the default heading model on
-// 10k samples converge in under 2 s on one core), the attitude filter per sample, time alignment.
+// 10k samples converge in under 2 s on one core), the attitude filter per sample, time alignment,
+// the recordings' tilt.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "core/evaluation/heading_data.h"
 #include "core/heading/attitude_ekf.h"
+#include "core/heading/robust_attitude_tilt.h"
 #include "core/heading/time_alignment.h"
 #include "core/neural/heading_model.h"
 #include "core/neural/time_split.h"
 #include "core/neural/trainer.h"
+#include "core/simulation/motion_family.h"
 #include "core/simulation/walk_scenario.h"
 
 using namespace magcal;
@@ -120,5 +123,18 @@ void BM_TimeAlignment_15k(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(heading::estimateOffset(t, a, t, r).offsetS);
 }
 BENCHMARK(BM_TimeAlignment_15k)->Unit(benchmark::kMillisecond);
+
+// The recordings' default tilt (complementary + robust, then the velocity-aided smoother with its
+// four candidate angle random walks) on 600 s of a brisk walk at 50 Hz (30k samples); Arg(1)
+// with the velocity-aided stage, Arg(0) without, to show its share.
+void BM_RecordingTilt_30k(benchmark::State& state) {
+  static const sim::HeadingScenario s =
+      sim::simulateFamilyMember(sim::familyMember("brisk"), 7, 600.0).scenario;
+  heading::CombinedTiltOptions o;
+  if (state.range(0) == 0) o.velocity.weight = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(heading::combinedTilt(s.t, s.gyr, s.acc, o));
+  state.SetItemsProcessed(state.iterations() * std::int64_t(s.t.size()));
+}
+BENCHMARK(BM_RecordingTilt_30k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
