@@ -75,7 +75,9 @@ void expectAllFrames(Decoder& d, const FrameMaker& make, const IdOf& idOf,
     const auto got = decodeChunked(d, s, rng, idOf);
     EXPECT_EQ(got, s.ids) << d.protocol() << " seed " << seed;
     EXPECT_GT(d.stats().resyncs, 0u);
-    if (withDamage) EXPECT_GT(d.stats().checksumErrors, 0u);
+    if (withDamage) {
+      EXPECT_GT(d.stats().checksumErrors, 0u);
+    }
     d.reset();
   }
 }

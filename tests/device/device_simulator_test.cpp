@@ -111,9 +111,9 @@ TEST(DeviceSimulator, ReferenceClockHasOffsetAndDrift) {
 }
 
 TEST(DeviceSimulator, ScenariosMoveAsNamed) {
-  for (const auto& name : sim::scenarioNames()) EXPECT_NO_THROW(sim::parseScenario(name));
+  for (const auto& name : sim::scenarioNames()) EXPECT_NO_THROW((void)sim::parseScenario(name));
   try {
-    sim::parseScenario("spin");
+    (void)sim::parseScenario("spin");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("turntable"), std::string::npos);
@@ -157,10 +157,10 @@ TEST(DeviceSimulator, FaultListParsesAndRejectsWithNames) {
   EXPECT_DOUBLE_EQ(f.garbagePerSecond, 0.5);
   EXPECT_DOUBLE_EQ(f.disconnectAfter, 30);
   EXPECT_TRUE(f.powerLossAtCommit);
-  EXPECT_THROW(sim::parseFaults("flip"), InputError);
-  EXPECT_THROW(sim::parseFaults("flip=2"), InputError);
+  EXPECT_THROW((void)sim::parseFaults("flip"), InputError);
+  EXPECT_THROW((void)sim::parseFaults("flip=2"), InputError);
   try {
-    sim::parseFaults("melt=1");
+    (void)sim::parseFaults("melt=1");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("melt"), std::string::npos);
