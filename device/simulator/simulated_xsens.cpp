@@ -66,13 +66,13 @@ xsens::DataPacket SimulatedXsens::packetAt(const ReferenceReading& r, double t,
             std::llround(config_.clock.deviceTime(t) * 10000.0) & 0xFFFFFFFFll);
         break;
       case xsens::xdi::Quaternion:
-        p.quaternion = r.fluToEnu;
+        p.quaternion = q;
         break;
       case xsens::xdi::EulerAngles:
-        p.eulerDeg = r.eulerDeg;
+        p.eulerDeg = euler;
         break;
       case xsens::xdi::RotationMatrix:
-        p.rotationMatrix = r.fluToEnu.toRotationMatrix();
+        p.rotationMatrix = m;
         break;
       case xsens::xdi::Acceleration:
         p.acc = r.acc;

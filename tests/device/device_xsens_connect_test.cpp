@@ -9,6 +9,7 @@
 
 #include "core/common/input_error.h"
 #include "device/codecs/decoder.h"
+#include "device/codecs/xsens.h"
 #include "device/simulator/faults.h"
 #include "device/simulator/simulated_xsens.h"
 #include "device/simulator/simulator.h"
@@ -168,12 +169,47 @@ TEST_F(SimulatedMti, SettingsAreKeptAndOnlyChangedInConfigState) {
   EXPECT_EQ(r.mid, 0x42);
 }
 
+/// The orientation items of one MTData2 frame from the device.
+codec::xsens::DataPacket packetOf(const Bytes& frame) {
+  const std::size_t header = frame.at(3) == 0xFF ? 6 : 4;
+  return codec::xsens::parseMtData2(frame.data() + header, frame.size() - header - 1);
+}
+
+// A host that asks for NED orientation gets NED numbers, so that its decoder turns them back into
+// the same ENU orientation as a host that asked for ENU (the decoder takes the frame bits at
+// their word). The simulator used to label ENU numbers NED.
+TEST_F(SimulatedMti, OrientationIsSentInTheFrameTheHostAskedFor) {
+  using namespace codec::xsens;
+  constexpr auto kNed = static_cast<std::uint16_t>(CoordSystem::NED);
+  ASSERT_EQ(ask(kGoToConfig).mid, 0x31);
+  const Bytes set =
+      encodeSetOutputConfiguration({{std::uint16_t(xdi::Quaternion | kNed), 100},
+                                    {std::uint16_t(xdi::EulerAngles | kNed), 100},
+                                    {std::uint16_t(xdi::RotationMatrix | kNed), 100}});
+  ASSERT_EQ(ask(set).mid, 0xC1);
+  ASSERT_EQ(ask(kGoToMeasurement).mid, 0x11);
+  sim::SimulatedXsens enuDevice{sim::XsensConfig{}};  // its default output is ENU
+  for (double t : {1.0, 2.5, 4.0}) {
+    const DataPacket ned = packetOf(device_.tick(t));
+    const DataPacket enu = packetOf(enuDevice.tick(t));
+    ASSERT_EQ(ned.orientationFrame, CoordSystem::NED);
+    ASSERT_TRUE(ned.quaternion && ned.rotationMatrix && ned.eulerDeg && enu.quaternion);
+    const Eigen::Quaterniond back = frameToEnu(CoordSystem::NED) * *ned.quaternion;
+    EXPECT_LT(back.angularDistance(*enu.quaternion), 1e-5) << t;  // float32 on the wire
+    EXPECT_LT((*ned.rotationMatrix - ned.quaternion->toRotationMatrix()).norm(), 1e-5) << t;
+    // Euler angles (roll, pitch, yaw, deg) of the NED rotation: yaw is clockwise from north.
+    const Eigen::Matrix3d m = ned.quaternion->toRotationMatrix();
+    EXPECT_NEAR(ned.eulerDeg->z(), std::atan2(m(1, 0), m(0, 0)) * 180.0 / M_PI, 1e-3) << t;
+    EXPECT_NEAR(ned.eulerDeg->x(), std::atan2(m(2, 1), m(2, 2)) * 180.0 / M_PI, 1e-3) << t;
+  }
+}
+
 TEST(SimulatedMtiFaults, RefusedRequestsAreParsedAndAnsweredWithError4) {
   auto faults = sim::parseFaults("refuse=0x12+30");
   EXPECT_EQ(faults.refusedXsensMids, (Bytes{0x12, 30}));
   EXPECT_FALSE(faults.any());  // refusing is behaviour, not damage to the bytes
-  EXPECT_THROW(sim::parseFaults("refuse=0x100"), InputError);
-  EXPECT_THROW(sim::parseFaults("refuse=fw"), InputError);
+  EXPECT_THROW((void)sim::parseFaults("refuse=0x100"), InputError);
+  EXPECT_THROW((void)sim::parseFaults("refuse=fw"), InputError);
 
   sim::XsensConfig config;
   config.refusedMids = faults.refusedXsensMids;
