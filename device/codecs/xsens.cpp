@@ -394,6 +394,10 @@ bool XsensDecoder::handle(const std::uint8_t* frame, std::size_t headerSize,
   return true;
 }
 
+std::size_t frameHeaderSize(const std::vector<std::uint8_t>& frame) {
+  return frame.at(3) == 0xFF ? 6 : 4;
+}
+
 DataPacket parseMtData2(const std::uint8_t* payload, std::size_t size) {
   DataPacket packet;
   std::size_t pos = 0;

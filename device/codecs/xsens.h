@@ -37,6 +37,10 @@ class XsensDecoder : public Decoder {
 
 /// Throws magcal::InputError when an MTData2 payload is malformed (item overrunning, bad size).
 [[nodiscard]] DataPacket parseMtData2(const std::uint8_t* payload, std::size_t size);
+/// Bytes before the data of one whole frame as encodeMessage makes it: preamble, BID, MID and
+/// the length byte, plus two for the extended length (length byte 0xFF). A checksum byte follows
+/// the data.
+[[nodiscard]] std::size_t frameHeaderSize(const std::vector<std::uint8_t>& frame);
 /// Fills the Sample from a packet: orientation to body->ENU, SampleTimeFine to seconds.
 void toSample(const DataPacket& packet, Sample& sample);
 

@@ -32,7 +32,7 @@ std::vector<std::uint8_t> SimulatedXsens::tick(double t) {
   ++counter_;
   auto frame = xsens::encodeMtData2(p, precision);
   // The truth is what the frame says, so decode our own packet back rather than guess rounding.
-  const std::size_t header = frame[3] == 0xFF ? 6 : 4;
+  const std::size_t header = xsens::frameHeaderSize(frame);
   xsens::DataPacket sent = xsens::parseMtData2(frame.data() + header, frame.size() - header - 1);
   Sample s;
   s.hostTime = t;
@@ -155,7 +155,7 @@ std::vector<std::uint8_t> SimulatedXsens::configurationPayload() {
   still.acc = Eigen::Vector3d::UnitZ() * 9.81;
   still.gyr.setZero();
   const auto frame = xsens::encodeMtData2(packetAt(still, 0.0, precision), precision);
-  const std::size_t header = frame[3] == 0xFF ? 6 : 4;
+  const std::size_t header = xsens::frameHeaderSize(frame);
   putBe(c, frame.size() - header - 1, 2);  // data length of one MTData2
   putBe(c, 0, 2);                          // legacy output mode
   putBe(c, 0, 4);                          // legacy output settings

@@ -171,7 +171,7 @@ TEST_F(SimulatedMti, SettingsAreKeptAndOnlyChangedInConfigState) {
 
 /// The orientation items of one MTData2 frame from the device.
 codec::xsens::DataPacket packetOf(const Bytes& frame) {
-  const std::size_t header = frame.at(3) == 0xFF ? 6 : 4;
+  const std::size_t header = codec::xsens::frameHeaderSize(frame);
   return codec::xsens::parseMtData2(frame.data() + header, frame.size() - header - 1);
 }
 
