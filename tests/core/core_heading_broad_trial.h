@@ -46,6 +46,14 @@ inline BroadTrial readBroadTrial(const std::string& name) {
   return b;
 }
 
+/// Angle (deg) between the optical reference's down at sample i and the down of `tilt` (FRD).
+inline double inclinationErrorDeg(const BroadTrial& b, std::size_t i, const heading::Tilt& tilt) {
+  // Reference down in the sensor's z-up frame, then in FRD.
+  const Eigen::Vector3d d = (b.ref[i].normalized().conjugate() * Eigen::Vector3d(0, 0, -1))
+                                .cwiseProduct(Eigen::Vector3d(1, -1, -1));
+  return std::acos(std::clamp(d.dot(heading::downInBody(tilt)), -1.0, 1.0)) * heading::kDegPerRad;
+}
+
 struct HeadingError {
   double rmseDeg = 0, maxDeg = 0;
   std::size_t samples = 0;

@@ -20,11 +20,6 @@ using namespace magcal::heading;
 
 namespace {
 
-Eigen::Vector3d downOf(const Tilt& x) {
-  return {-std::sin(x.pitchRad), std::sin(x.rollRad) * std::cos(x.pitchRad),
-          std::cos(x.rollRad) * std::cos(x.pitchRad)};
-}
-
 CombinedTiltOptions session8() {
   CombinedTiltOptions o;
   o.velocity.angleRandomWalkCandidates.clear();
@@ -57,13 +52,9 @@ Inclination measure(const char* file) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!b.evaluate[i] || !b.ref[i].coeffs().allFinite() || !now.converged[i]) continue;
-    // Reference down in the sensor's z-up frame, then in FRD.
-    const Eigen::Vector3d d = (b.ref[i].normalized().conjugate() * Eigen::Vector3d(0, 0, -1))
-                                  .cwiseProduct(Eigen::Vector3d(1, -1, -1));
     const TiltTrack* tracks[4] = {&now, &fixedWalk, &before, &robust};
     for (int k = 0; k < 4; ++k) {
-      const double e =
-          std::acos(std::clamp(d.dot(downOf(tracks[k]->tilt[i])), -1.0, 1.0)) * kDegPerRad;
+      const double e = test::inclinationErrorDeg(b, i, tracks[k]->tilt[i]);
       sq[k] += e * e;
     }
     ++n;

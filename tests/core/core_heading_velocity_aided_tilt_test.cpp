@@ -21,11 +21,6 @@ constexpr std::uint64_t kHeldOutSeed = 42;
 constexpr double kDurationS = 300.0;
 constexpr double kSkipS = 15.0;  ///< start-up left out, as when the constants were chosen
 
-Eigen::Vector3d downOf(const Tilt& x) {
-  return {-std::sin(x.pitchRad), std::sin(x.rollRad) * std::cos(x.pitchRad),
-          std::cos(x.rollRad) * std::cos(x.pitchRad)};
-}
-
 TiltTrack combinedWithout(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& gyr,
                           const std::vector<Eigen::Vector3d>& acc) {
   CombinedTiltOptions o;
@@ -96,13 +91,8 @@ TEST(VelocityAidedTilt, NeverDivergesOnBroad) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       if (!b.evaluate[i] || !b.ref[i].coeffs().allFinite() || !base.converged[i]) continue;
-      // Reference down in the sensor's z-up frame, then in FRD.
-      const Eigen::Vector3d d = (b.ref[i].normalized().conjugate() * Eigen::Vector3d(0, 0, -1))
-                                    .cwiseProduct(Eigen::Vector3d(1, -1, -1));
-      auto angle = [&](const Tilt& x) {
-        return std::acos(std::clamp(d.dot(downOf(x)), -1.0, 1.0)) * kDegPerRad;
-      };
-      const double eb = angle(base.tilt[i]), ea = angle(aided.tilt[i]);
+      const double eb = test::inclinationErrorDeg(b, i, base.tilt[i]);
+      const double ea = test::inclinationErrorDeg(b, i, aided.tilt[i]);
       sqBase += eb * eb, sq += ea * ea, mx = std::max(mx, ea), ++n;
     }
     ASSERT_GT(n, 2000u) << f;
@@ -149,6 +139,6 @@ TEST(VelocityAidedTilt, FeedbackRecoversFromARotationTheGyroLost) {
   const double beforeOn = rmsAfter(withFeedback, kSkipS);
   std::printf("tilt rms from %.0f s: feedback %.3f, without %.3f deg (whole run with: %.3f)\n",
               settleS, rmsOn, rmsOff, beforeOn);
-  EXPECT_LT(rmsOn, 0.3);            // measured 0.159
+  EXPECT_LT(rmsOn, 0.3);           // measured 0.159
   EXPECT_LT(rmsOn, 0.5 * rmsOff);  // without: 0.575
 }
