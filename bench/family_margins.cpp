@@ -117,7 +117,8 @@ Settings parse(int argc, char** argv) {
     else if (key == "--min-tilt-scale")
       s.comparison.network.minTiltScaleRad = std::stod(value);
     else if (key == "--first-stage")
-      s.comparison.networkFirstStage = value == "none" ? ComparisonOptions::FirstStage::kNone
+      s.comparison.networkFirstStage = value == "none"    ? ComparisonOptions::FirstStage::kNone
+                                       : value == "field" ? ComparisonOptions::FirstStage::kField
                                        : value == "fourier"
                                            ? ComparisonOptions::FirstStage::kFourier
                                            : ComparisonOptions::FirstStage::kDeviationTable;

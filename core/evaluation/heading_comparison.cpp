@@ -22,6 +22,18 @@ void gather(const HeadingData& d, const std::vector<std::size_t>& idx,
   }
 }
 
+heading::FieldRefinement fitFieldStage(const HeadingData& d,
+                                       const std::vector<neural::HeadingInput>& in,
+                                       const std::vector<double>& target,
+                                       const ComparisonOptions& o) {
+  std::vector<Eigen::Vector3d> field;
+  std::vector<heading::Tilt> tilt;
+  for (const auto& x : in) field.push_back(x.field), tilt.push_back({x.rollRad, x.pitchRad});
+  const double span = d.t.back() - d.t.front();
+  const double rateHz = span > 0 ? double(d.t.size() - 1) / span : 1.0;
+  return heading::FieldRefinement::fit(field, tilt, target, rateHz, o.fieldRefinement);
+}
+
 std::string cell(double v) {
   char buf[32];
   if (std::isfinite(v))
@@ -53,17 +65,21 @@ HeadingModels trainHeadingModels(const HeadingData& data, const neural::TimeSpli
   HeadingModels m;
   m.deviationTable = FourierCorrection::deviationTable(h, target);
   m.fourier = FourierCorrection::fit(h, target, o.fourierOrder, o.fourierRidge);
-  // The network learns what the deviation table leaves (tilt dependence, higher harmonics), so it
-  // starts from the classic correction instead of rediscovering it from random weights. The table
-  // (5 coefficients) rather than the order-6 series: on held-out seeds of the motion family the
-  // series also fits heading-correlated tilt errors of its own recording, the table less so.
+  // The network learns what its first stage leaves (tilt dependence, higher harmonics), so it
+  // starts from a classic correction instead of rediscovering it from random weights. The first
+  // stage is few parameters (13 for the field refinement, 5 for the table) rather than the
+  // order-6 series: on held-out seeds of the motion family the series also fits heading-correlated
+  // tilt errors of its own recording. The field refinement rather than the table: a table learned
+  // at one recording's tilts misses a body-fixed error at another's (the vehicle's mounting).
   using FirstStage = ComparisonOptions::FirstStage;
   const std::vector<double> firstStage =
       o.networkFirstStage == FirstStage::kDeviationTable ? m.deviationTable.coefficients()
       : o.networkFirstStage == FirstStage::kFourier      ? m.fourier.coefficients()
                                                          : std::vector<double>{};
-  m.network =
-      neural::HeadingModel::train(in, target, valIn, valTarget, o.network, &m.report, firstStage);
+  heading::FieldRefinement fieldStage;
+  if (o.networkFirstStage == FirstStage::kField) fieldStage = fitFieldStage(data, in, target, o);
+  m.network = neural::HeadingModel::train(in, target, valIn, valTarget, o.network, &m.report,
+                                          firstStage, fieldStage);
   return m;
 }
 

@@ -21,8 +21,17 @@ struct ComparisonOptions {
   /// What the network learns the residual of (its first stage) instead of the whole correction;
   /// it falls back to the first stage alone when the residual does not help on the validation
   /// blocks.
-  enum class FirstStage { kNone, kDeviationTable, kFourier };
-  FirstStage networkFirstStage = FirstStage::kDeviationTable;
+  /// kField (the default since session 10): a refinement of the calibrated field fitted to the
+  /// reference (heading::FieldRefinement), the paper's body-fixed error model, which carries over
+  /// to the tilts of another recording; kDeviationTable: the 5-coefficient table in the heading.
+  /// Chosen on the family's development pairs of seeds 1-6 (`bench/family_margins --pairs dev6
+  /// --first-stage field|table`): members meeting the bar per pair 9 9 9 9 9 9 against
+  /// 8 9 8 8 9 9, mean non-vehicle margin 0.340 against 0.349, every non-vehicle pair met with
+  /// both; the vehicle met on 6 of 6 pairs against 3. Held-out seeds 12, 22, 32, run once: 9 / 9 /
+  /// 9 against 8 / 9 / 9.
+  enum class FirstStage { kNone, kDeviationTable, kFourier, kField };
+  FirstStage networkFirstStage = FirstStage::kField;
+  heading::FieldRefinementOptions fieldRefinement;
   neural::SplitOptions split;
   double blockS = 1.0;  ///< block length of the headline figures
 };

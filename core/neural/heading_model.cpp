@@ -49,10 +49,11 @@ Eigen::MatrixXd HeadingModel::targets(const std::vector<double>& deg) const {
   return t;
 }
 
-double HeadingModel::baseDeg(double magneticHeadingDeg) const {
-  if (base_.empty()) return 0.0;
-  const double h = magneticHeadingDeg * kRadPerDeg;
-  double s = base_[0];
+double HeadingModel::baseDeg(const HeadingInput& in) const {
+  const double field = baseField_.correctionDeg(in.field, {in.rollRad, in.pitchRad});
+  if (base_.empty()) return field;
+  const double h = in.magneticHeadingDeg * kRadPerDeg;
+  double s = base_[0] + field;
   for (std::size_t k = 1; 2 * k < base_.size(); ++k)
     s += base_[2 * k - 1] * std::sin(double(k) * h) + base_[2 * k] * std::cos(double(k) * h);
   return s;
@@ -106,6 +107,31 @@ Mlp averagedNetwork(const std::vector<Mlp>& nets, const std::vector<Activation>&
   return merged;
 }
 
+nlohmann::json fieldRefinementToJson(const heading::FieldRefinement& f) {
+  const std::vector<double> p = f.parameters();
+  return {{"linear", std::vector<double>(p.begin(), p.begin() + 9)},
+          {"offset_uT", std::vector<double>(p.begin() + 9, p.begin() + 12)},
+          {"heading_offset_deg", p[12]},
+          {"form",
+           "field' = (I + linear) field + offset (linear row-major, body FRD); correction "
+           "= heading(field', tilt) - heading(field, tilt) + heading_offset_deg"}};
+}
+
+heading::FieldRefinement fieldRefinementFromJson(const nlohmann::json& j) {
+  for (const char* key : {"linear", "offset_uT", "heading_offset_deg"})
+    if (!j.contains(key))
+      throw std::invalid_argument(std::string("heading model: base_field is missing '") + key +
+                                  "'");
+  const auto linear = j.at("linear").get<std::vector<double>>();
+  const auto offset = j.at("offset_uT").get<std::vector<double>>();
+  if (linear.size() != 9 || offset.size() != 3)
+    throw std::invalid_argument("heading model: base_field needs 9 'linear' and 3 'offset_uT'");
+  std::vector<double> p = linear;
+  p.insert(p.end(), offset.begin(), offset.end());
+  p.push_back(j.at("heading_offset_deg").get<double>());
+  return heading::FieldRefinement::fromParameters(p);
+}
+
 }  // namespace
 
 HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
@@ -113,7 +139,8 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
                                  const std::vector<HeadingInput>& valIn,
                                  const std::vector<double>& valTargetDeg,
                                  const HeadingModelOptions& options, TrainReport* report,
-                                 const std::vector<double>& baseFourier) {
+                                 const std::vector<double>& baseFourier,
+                                 const heading::FieldRefinement& baseField) {
   if (in.empty() || in.size() != targetDeg.size())
     throw std::invalid_argument("heading model: no training samples or target count mismatch");
   if (!baseFourier.empty() && baseFourier.size() % 2 == 0)
@@ -123,10 +150,10 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
   m.useField_ = options.useField;
   m.output_ = options.output;
   m.base_ = baseFourier;
+  m.baseField_ = baseField;
   auto residual = [&m](const std::vector<HeadingInput>& x, const std::vector<double>& t) {
     std::vector<double> r(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i)
-      r[i] = heading::wrap180(t[i] - m.baseDeg(x[i].magneticHeadingDeg));
+    for (std::size_t i = 0; i < t.size(); ++i) r[i] = heading::wrap180(t[i] - m.baseDeg(x[i]));
     return r;
   };
   const std::vector<double> fitTarget = residual(in, targetDeg);
@@ -162,7 +189,7 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
     r = neural::train(nets.back(), x, y, xVal, yVal, options.training);
   }
   m.net_ = members == 1 ? nets.front() : averagedNetwork(nets, acts);
-  if (!m.base_.empty()) {
+  if (m.hasFirstStage()) {
     // Keep the residual only where it helps on the data that judges it.
     const bool haveVal = !valIn.empty();
     const auto& judgeIn = haveVal ? valIn : in;
@@ -175,9 +202,22 @@ HeadingModel HeadingModel::train(const std::vector<HeadingInput>& in,
         meanSquaredDeg(std::vector<double>(judgeTarget.size(), 0.0), judgeTarget);
     r.firstStageValidationMseDeg2 = firstStage;
     r.residualValidationMseDeg2 = withResidual;
-    if (withResidual >= (1.0 - options.minResidualGain) * firstStage) {
+    const bool residualKept = withResidual < (1.0 - options.minResidualGain) * firstStage;
+    if (!residualKept) {
       m.zeroOutputLayer();
       r.stopReason += "; residual dropped (no better than the first stage alone)";
+    }
+    // And the whole correction only where it beats no correction on that data: a first stage
+    // fitted to a recording too short or too narrow to carry over (BROAD's trials, 20-100 s of
+    // tumbling) must not make the heading worse than the calibration alone.
+    const double none = meanSquaredDeg(std::vector<double>(judgeIn.size(), 0.0),
+                                       haveVal ? valTargetDeg : targetDeg);
+    r.noneValidationMseDeg2 = none;
+    if ((residualKept ? withResidual : firstStage) >= none) {
+      m.base_.clear();
+      m.baseField_ = {};
+      m.zeroOutputLayer();
+      r.stopReason += "; correction dropped (no better than none)";
     }
   }
   if (report) *report = r;
@@ -192,8 +232,7 @@ std::vector<double> HeadingModel::correctionDeg(const std::vector<HeadingInput>&
   if (empty()) throw std::logic_error("heading model used before training or loading");
   const Eigen::MatrixXd y = net_.forward(featureMatrix(in));
   std::vector<double> out(in.size());
-  for (std::size_t i = 0; i < in.size(); ++i)
-    out[i] = baseDeg(in[i].magneticHeadingDeg) + networkDeg(y, long(i));
+  for (std::size_t i = 0; i < in.size(); ++i) out[i] = baseDeg(in[i]) + networkDeg(y, long(i));
   return out;
 }
 
@@ -206,13 +245,12 @@ nlohmann::json HeadingModel::toJson() const {
   j["output"] = output_ == CorrectionOutput::kAngle ? "correction_deg" : "correction_sin_cos";
   j["output_scale_deg"] = outputScale_;
   j["network"] = net_.toJson();
-  if (base_.empty()) {
-    j["corrected_heading"] = "wrap360(magnetic_heading + correction)";
-  } else {
-    j["base_fourier"] = base_;
-    j["corrected_heading"] =
-        "wrap360(magnetic_heading + base_fourier(magnetic_heading) + correction)";
-  }
+  if (!base_.empty()) j["base_fourier"] = base_;
+  if (!baseField_.empty()) j["base_field"] = fieldRefinementToJson(baseField_);
+  j["corrected_heading"] = std::string("wrap360(magnetic_heading") +
+                           (base_.empty() ? "" : " + base_fourier(magnetic_heading)") +
+                           (baseField_.empty() ? "" : " + base_field(field, roll, pitch)") +
+                           " + correction)";
   return j;
 }
 
@@ -250,6 +288,7 @@ HeadingModel HeadingModel::fromJson(const nlohmann::json& j) {
     if (m.base_.size() % 2 == 0)
       throw std::invalid_argument("heading model: base_fourier needs 1 + 2k coefficients");
   }
+  if (j.contains("base_field")) m.baseField_ = fieldRefinementFromJson(j.at("base_field"));
   m.net_ = Mlp::fromJson(j.at("network"));
   if (m.net_.inputs() != int(names.size()) ||
       m.net_.outputs() != (m.output_ == CorrectionOutput::kAngle ? 1 : 2))
@@ -286,6 +325,21 @@ DeviceArray HeadingModel::toDeviceArray() const {
         {"count", base_.size()},
         {"form", "A + sum_k B_k sin(k h) + C_k cos(k h); coefficients A, B_1, C_1, ..."}};
     d.layout["corrected_heading"] = "magnetic_heading + base_fourier(h) + network output";
+  }
+  if (!baseField_.empty()) {
+    const long offset = long(d.values.size());
+    for (double c : baseField_.parameters()) d.values.push_back(float(c));
+    d.layout["count"] = d.values.size();
+    d.layout["base_field"] = {
+        {"offset", offset},
+        {"count", 13},
+        {"form",
+         "linear[9] row-major, offset_uT[3], heading_offset_deg: field' = (I + linear) "
+         "field + offset; adds heading(field', tilt) - heading(field, tilt) + "
+         "heading_offset_deg"}};
+    d.layout["corrected_heading"] = std::string("magnetic_heading") +
+                                    (base_.empty() ? "" : " + base_fourier(h)") +
+                                    " + base_field(field, tilt) + network output";
   }
   return d;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/heading/field_refinement.h"
 #include "core/neural/mlp.h"
 #include "core/neural/trainer.h"
 
@@ -74,6 +75,8 @@ class HeadingModel {
   /// wrapped); validation data drives early stopping. Throws std::invalid_argument on empty data.
   /// `baseFourier` (A, B_1, C_1, ..., B_k, C_k of a Fourier series in the magnetic heading, may be
   /// empty): the model's correction is that series plus the network, which learns the residual.
+  /// `baseField` (may be empty): a refinement of the field that is part of the first stage too
+  /// (its correction is added to the series').
   /// When the trained residual does not lower the validation error (training error without
   /// validation data) by options.minResidualGain below the first stage alone, the network's
   /// output is zeroed and the report says so: the model is then never worse than its first stage
@@ -83,7 +86,8 @@ class HeadingModel {
                             const std::vector<HeadingInput>& valIn,
                             const std::vector<double>& valTargetDeg,
                             const HeadingModelOptions& options, TrainReport* report = nullptr,
-                            const std::vector<double>& baseFourier = {});
+                            const std::vector<double>& baseFourier = {},
+                            const heading::FieldRefinement& baseField = {});
 
   [[nodiscard]] bool empty() const { return net_.parameterCount() == 0; }
   [[nodiscard]] double correctionDeg(const HeadingInput& in) const;
@@ -92,28 +96,33 @@ class HeadingModel {
   [[nodiscard]] std::vector<std::string> inputNames() const;
   /// Coefficients of the first-stage Fourier series (empty: the network alone).
   [[nodiscard]] const std::vector<double>& baseFourier() const { return base_; }
+  /// The first stage's field refinement (empty: none).
+  [[nodiscard]] const heading::FieldRefinement& baseField() const { return baseField_; }
 
   [[nodiscard]] nlohmann::json toJson() const;
   /// Throws std::invalid_argument naming what is missing or inconsistent.
   [[nodiscard]] static HeadingModel fromJson(const nlohmann::json& j);
   /// Layout: input_mean[n], input_std[n], output_scale, the network parameters in Mlp order, then
-  /// the first-stage Fourier coefficients (none without a first stage).
+  /// the first-stage Fourier coefficients (none without a first stage), then the 13 numbers of
+  /// the field refinement (none without one).
   [[nodiscard]] DeviceArray toDeviceArray() const;
 
  private:
   [[nodiscard]] Eigen::VectorXd features(const HeadingInput& in) const;
   [[nodiscard]] Eigen::MatrixXd featureMatrix(const std::vector<HeadingInput>& in) const;
   [[nodiscard]] Eigen::MatrixXd targets(const std::vector<double>& deg) const;
-  [[nodiscard]] double baseDeg(double magneticHeadingDeg) const;
+  [[nodiscard]] double baseDeg(const HeadingInput& in) const;
+  [[nodiscard]] bool hasFirstStage() const { return !base_.empty() || !baseField_.empty(); }
   void zeroOutputLayer();  ///< network output 0: the model is its first stage alone
   [[nodiscard]] double networkDeg(const Eigen::MatrixXd& y, long column) const;
 
   bool useTilt_ = true;
   bool useField_ = false;
   CorrectionOutput output_ = CorrectionOutput::kAngle;
-  Eigen::VectorXd mean_, std_;  ///< standardisation of the raw features
-  double outputScale_ = 1.0;    ///< deg per network output unit (angle output)
-  std::vector<double> base_;    ///< first-stage Fourier series; empty: none
+  Eigen::VectorXd mean_, std_;          ///< standardisation of the raw features
+  double outputScale_ = 1.0;            ///< deg per network output unit (angle output)
+  std::vector<double> base_;            ///< first-stage Fourier series; empty: none
+  heading::FieldRefinement baseField_;  ///< first-stage field refinement; empty: none
   Mlp net_;
 };
 

@@ -48,6 +48,8 @@ struct TrainReport {
   /// HeadingModel with a first stage: validation MSE (deg^2) of the first stage alone and with
   /// the residual network (0 when there is no first stage).
   double firstStageValidationMseDeg2 = 0, residualValidationMseDeg2 = 0;
+  /// The same for no correction at all; the model is dropped to none when it is not below it.
+  double noneValidationMseDeg2 = 0;
   std::string stopReason;  ///< "early stopping", "max epochs", "converged", "cancelled"
 };
 

@@ -8,9 +8,9 @@
 // series in the same tilt-compensated heading) as "baseline": the network reaches RMS <= 0.25 deg
 // and max <= 0.8 deg wherever the baseline does, otherwise RMS and max <= 0.9x the baseline's; it
 // is never worse (RMS or max) than the deviation table or the baseline; the clock offset found is
-// within 2 ms of the truth. Each held-out seed must have at least 8 members meeting the bar. A
-// member and seed that misses is listed in kKnownMisses with its real figure, and its own
-// KnownMiss test holds that figure so a regression still fails.
+// within 2 ms of the truth. Every member meets it on every held-out seed (since session 10; the
+// vehicle on seed 12 was a known miss before the field-refinement first stage), and each seed
+// also reports its count against the issue's 8.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -121,27 +121,6 @@ void printRow(const std::string& name, std::uint64_t trainSeed, const MemberResu
               r.stopReason.c_str(), r.firstStageMse, r.residualMse);
 }
 
-/// Misses on the held-out seeds, with the network's real block RMS / max (deg). Their bar is
-/// not asserted; their KnownMiss test holds these figures (+2 %).
-struct KnownMiss {
-  const char* member;
-  std::uint64_t judgeSeed;
-  double rmsDeg, maxDeg;
-};
-constexpr KnownMiss kKnownMisses[] = {
-    // The vehicle: with the velocity-aided tilt its tilt error is small (0.09 deg) and the
-    // deviation table nearly exact (0.23-0.35 deg); on this drive the network, trained on another,
-    // is level with the table, not 0.9x the baseline (docs/heading-and-network.md, "Fourth
-    // attempt").
-    {"vehicle", 12, 0.353, 0.955},  // rms 0.353 against 0.9x baseline 0.285 and the table's 0.330
-};
-
-const KnownMiss* knownMiss(const std::string& member, std::uint64_t judgeSeed) {
-  for (const KnownMiss& k : kKnownMisses)
-    if (member == k.member && judgeSeed == k.judgeSeed) return &k;
-  return nullptr;
-}
-
 std::string testName(std::string n) {
   for (char& c : n)
     if (c == '-') c = '_';
@@ -149,7 +128,6 @@ std::string testName(std::string n) {
 }
 
 class Family : public ::testing::TestWithParam<const char*> {};
-class FamilyKnownMiss : public ::testing::TestWithParam<KnownMiss> {};
 
 }  // namespace
 
@@ -162,7 +140,6 @@ TEST_P(Family, HeldOutSeedsMeetTheBar) {
     printRow(GetParam(), seed, r);
     EXPECT_GT(r.held.of("network").blocks.count, std::size_t(0.8 * kJudgeS));
     EXPECT_NEAR(r.offsetS, r.truthLagS, kOffsetToleranceS) << "seed " << seed + 1;
-    if (knownMiss(GetParam(), seed + 1)) continue;
     const Verdict v = judgeBar(r);
     EXPECT_TRUE(v.met) << GetParam() << ", held-out seed " << seed + 1 << ": " << v.why;
   }
@@ -174,29 +151,9 @@ TEST(FamilyBar, AtLeastEightMembersMeetItOnEveryHeldOutSeed) {
     for (const char* m : kMembers) met += judgeBar(resultOf(m, seed)).met;
     std::printf("held-out seed %llu: %d of 9 members meet the bar\n",
                 static_cast<unsigned long long>(seed + 1), met);
-    int knownMisses = 0;
-    for (const KnownMiss& k : kKnownMisses) knownMisses += k.judgeSeed == seed + 1;
-    // Known misses lower the count this test can demand; the issue's 8 is the goal.
-    EXPECT_GE(met, std::min(kMembersRequired, 9 - knownMisses)) << "held-out seed " << seed + 1;
+    EXPECT_GE(met, kMembersRequired) << "held-out seed " << seed + 1;
   }
 }
-
-TEST_P(FamilyKnownMiss, HoldsItsRealFigure) {
-  const KnownMiss& k = GetParam();
-  const MemberResult& r = resultOf(k.member, k.judgeSeed - 1);
-  printRow(k.member, k.judgeSeed - 1, r);
-  const HeadingMetrics& net = r.held.of("network");
-  EXPECT_LE(net.blocks.rmsDeg, 1.02 * k.rmsDeg);
-  EXPECT_LE(net.blocks.maxAbsDeg, 1.02 * k.maxDeg);
-  EXPECT_LT(net.blocks.rmsDeg, r.held.of("none").blocks.rmsDeg);
-  EXPECT_NEAR(r.offsetS, r.truthLagS, kOffsetToleranceS);
-}
-
-INSTANTIATE_TEST_SUITE_P(Misses, FamilyKnownMiss, ::testing::ValuesIn(kKnownMisses),
-                         [](const auto& info) {
-                           return testName(info.param.member) + "_seed" +
-                                  std::to_string(info.param.judgeSeed);
-                         });
 
 TEST(FamilyDefinition, HasAtLeastEightMembersThatDrawDifferentMotionPerSeed) {
   ASSERT_GE(sim::motionFamily().size(), 8u);

@@ -262,6 +262,73 @@ TEST(HeadingModel, LearnsTheResidualOfAFirstStageAndDropsAUselessOne) {
                std::invalid_argument);
 }
 
+// A field-refinement first stage is part of the model: saved, loaded and in the device array.
+TEST(HeadingModel, AFieldRefinementFirstStageTravelsWithTheModel) {
+  std::vector<HeadingInput> in, val;
+  std::vector<double> target, valTarget;
+  for (int i = 0; i < 2000; ++i) {
+    HeadingInput x;
+    x.magneticHeadingDeg = std::fmod(i * 7.3, 360.0);
+    x.rollRad = 0.05 * std::sin(i * 0.013);
+    x.pitchRad = 0.04 * std::cos(i * 0.017);
+    const double h = x.magneticHeadingDeg * M_PI / 180.0;
+    x.field = Eigen::Vector3d(25 * std::cos(h), -25 * std::sin(h), 43);
+    (i % 5 == 0 ? val : in).push_back(x);
+    (i % 5 == 0 ? valTarget : target).push_back(0.5 * std::sin(2 * h) + 0.3);
+  }
+  const magcal::heading::FieldRefinement field = magcal::heading::FieldRefinement::fromParameters(
+      {0.01, 0.005, 0, 0.005, -0.01, 0, 0, 0, 0, 0.2, -0.1, 0, 0.3});
+  HeadingModelOptions o;
+  o.ensembleSize = 1;
+  const HeadingModel m = HeadingModel::train(in, target, val, valTarget, o, nullptr, {}, field);
+  const nlohmann::json j = m.toJson();
+  ASSERT_TRUE(j.contains("base_field"));
+  const HeadingModel back = HeadingModel::fromJson(nlohmann::json::parse(j.dump()));
+  EXPECT_FALSE(back.baseField().empty());
+  EXPECT_NEAR(back.correctionDeg(val[3]), m.correctionDeg(val[3]), 1e-9);
+  // With the network's output zeroed the model is the refinement alone.
+  nlohmann::json zeroed = j;
+  for (auto& p : zeroed["network"]["parameters"]) p = 0.0;
+  const HeadingModel alone = HeadingModel::fromJson(zeroed);
+  EXPECT_NEAR(alone.correctionDeg(val[3]),
+              field.correctionDeg(val[3].field, {val[3].rollRad, val[3].pitchRad}), 1e-9);
+  const DeviceArray d = m.toDeviceArray();
+  EXPECT_EQ(d.values.size(), d.layout["count"].get<std::size_t>());
+  const std::size_t at = d.layout["base_field"]["offset"].get<std::size_t>();
+  ASSERT_EQ(at + 13, d.values.size());
+  EXPECT_FLOAT_EQ(d.values[at + 12], 0.3f);
+  EXPECT_FLOAT_EQ(d.values[at + 9], 0.2f);
+  zeroed["base_field"]["linear"] = {1.0, 2.0};
+  EXPECT_THROW((void)HeadingModel::fromJson(zeroed), std::invalid_argument);
+}
+
+// A first stage that makes the validation blocks worse than no correction is dropped with the
+// residual: the model then corrects nothing.
+TEST(HeadingModel, ACorrectionNoBetterThanNoneIsDropped) {
+  std::vector<HeadingInput> in, val;
+  std::vector<double> target, valTarget;
+  for (int i = 0; i < 2000; ++i) {
+    HeadingInput x;
+    x.magneticHeadingDeg = std::fmod(i * 7.3, 360.0);
+    const double h = x.magneticHeadingDeg * M_PI / 180.0;
+    x.field = Eigen::Vector3d(25 * std::cos(h), -25 * std::sin(h), 43);
+    (i % 5 == 0 ? val : in).push_back(x);
+    (i % 5 == 0 ? valTarget : target).push_back(0.3 * std::sin(i * 12.9898));  // unlearnable
+  }
+  // A first stage fitted elsewhere: 2 deg off everywhere here.
+  const magcal::heading::FieldRefinement off =
+      magcal::heading::FieldRefinement::fromParameters({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.0});
+  HeadingModelOptions o;
+  o.ensembleSize = 1;
+  o.training.maxEpochs = 1;  // a residual that cannot learn to undo the offset in time
+  TrainReport r;
+  const HeadingModel m = HeadingModel::train(in, target, val, valTarget, o, &r, {}, off);
+  EXPECT_NE(r.stopReason.find("correction dropped"), std::string::npos) << r.stopReason;
+  EXPECT_TRUE(m.baseField().empty());
+  for (std::size_t i = 0; i < val.size(); i += 37) EXPECT_EQ(m.correctionDeg(val[i]), 0.0);
+  EXPECT_GT(r.firstStageValidationMseDeg2, r.noneValidationMseDeg2);
+}
+
 // An ensemble is the mean of its members: three networks trained from seeds 4, 5, 6 and stored
 // as one network with their hidden units side by side give, sample for sample, the mean of the
 // three trained alone; saved and loaded it is one 30-unit network with the same output.
