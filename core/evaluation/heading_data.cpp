@@ -27,6 +27,31 @@ std::vector<heading::Tilt> accelerometerTilt(const std::vector<double>& t,
   return out;
 }
 
+/// A reference dropout longer than this many of its median sample intervals is not bridged by
+/// interpolation: its samples get no reference (neither for training nor for judging). A missed
+/// sample or two is bridged; 5 intervals is 0.1 s for a 50 Hz reference, where a hand-held turn
+/// of 200 deg/s bends by a few degrees, and a 2 s optical dropout (BROAD) is 100 of them.
+constexpr double kMaxBridgedGapIntervals = 5.0;
+
+struct GappedReference {
+  std::vector<double> t, deg;  ///< the reference with a NaN row inside every long gap
+};
+
+GappedReference withGapsMarked(const std::vector<double>& t, const std::vector<double>& deg) {
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < t.size(); ++i) dt.push_back(t[i] - t[i - 1]);
+  GappedReference g;
+  if (dt.empty()) return {t, deg};
+  std::nth_element(dt.begin(), dt.begin() + long(dt.size() / 2), dt.end());
+  const double longest = kMaxBridgedGapIntervals * dt[dt.size() / 2];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i > 0 && t[i] - t[i - 1] > longest)
+      g.t.push_back(0.5 * (t[i] + t[i - 1])), g.deg.push_back(NAN);
+    g.t.push_back(t[i]), g.deg.push_back(deg[i]);
+  }
+  return g;
+}
+
 }  // namespace
 
 HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& cal,
@@ -54,6 +79,7 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
             std::to_string(tRef.back()) + " s) never overlaps the AHRS time range (" +
             std::to_string(rec.t.front()) + ".." + std::to_string(rec.t.back()) + " s)");
 
+  const GappedReference gapped = withGapsMarked(tRef, ref);
   HeadingData d;
   d.t = rec.t;
   std::vector<Eigen::Vector3d> field(n);
@@ -99,13 +125,13 @@ HeadingData prepareHeadingData(const HeadingRecording& rec, const Calibration& c
     // A gyro sample is the rate at its timestamp (a sampled MEMS gyro, as the tilt filters
     // integrate it: attitude_steps.h, stepRates), and the heading rate from the field is a
     // centred difference, so both rates belong to the sample's own time.
-    d.alignment = heading::estimateOffset(rec.t, ahrsRate, tRef,
-                                          heading::headingRateDegS(tRef, ref), o.alignment);
+    d.alignment = heading::estimateOffset(
+        rec.t, ahrsRate, gapped.t, heading::headingRateDegS(gapped.t, gapped.deg), o.alignment);
     if (!d.alignment.valid) d.alignment.offsetS = 0.0;
   } else {
     d.alignment.offsetS = o.fixedOffsetS;
   }
-  d.referenceDeg = heading::resampleHeadingDeg(tRef, ref, rec.t, d.alignment.offsetS);
+  d.referenceDeg = heading::resampleHeadingDeg(gapped.t, gapped.deg, rec.t, d.alignment.offsetS);
   d.usable.resize(n);
   std::size_t covered = 0;
   for (std::size_t i = 0; i < n; ++i) {
