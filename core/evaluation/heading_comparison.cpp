@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/common/input_error.h"
+#include "core/evaluation/training_coverage.h"
 #include "core/heading/angles.h"
 
 namespace magcal::evaluation {
@@ -63,6 +64,7 @@ HeadingModels trainHeadingModels(const HeadingData& data, const neural::TimeSpli
                      "only " + std::to_string(in.size()) +
                          " training samples with a reference after the time-block split");
   HeadingModels m;
+  m.warnings = trainingCoverage(data, split.train).warnings;
   m.deviationTable = FourierCorrection::deviationTable(h, target);
   m.fourier = FourierCorrection::fit(h, target, o.fourierOrder, o.fourierRidge);
   // The network learns what its first stage leaves (tilt dependence, higher harmonics), so it
@@ -169,6 +171,7 @@ nlohmann::json toJson(const HeadingModels& m) {
                      {"validation_mse", m.report.validationMse},
                      {"stop_reason", m.report.stopReason}};
   }
+  j["warnings"] = m.warnings;
   return j;
 }
 
@@ -180,6 +183,7 @@ HeadingModels headingModelsFromJson(const nlohmann::json& j) {
   m.deviationTable = FourierCorrection::fromJson(j.at("deviation_table"));
   m.fourier = FourierCorrection::fromJson(j.at("fourier"));
   if (j.contains("network")) m.network = neural::HeadingModel::fromJson(j.at("network"));
+  if (j.contains("warnings")) m.warnings = j.at("warnings").get<std::vector<std::string>>();
   return m;
 }
 

@@ -41,6 +41,9 @@ struct HeadingModels {
   FourierCorrection fourier;
   neural::HeadingModel network;
   neural::TrainReport report;
+  /// What the training blocks leave uncovered (trainingCoverage), for the user: empty when the
+  /// data are what the correction was shown to carry over from.
+  std::vector<std::string> warnings;
 };
 
 struct MethodMetrics {

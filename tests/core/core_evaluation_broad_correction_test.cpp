@@ -114,6 +114,26 @@ TEST(BroadCorrection, ReferenceDropoutsAreNotBridged) {
   }
 }
 
+// BROAD's trials cannot train a correction that carries over (the survey below): below 45 deg of
+// tilt they cover 2-7 of the 12 heading sectors in 20-98 s of training blocks, and the training
+// says both.
+TEST(BroadCorrection, TrainingOnATrialWarnsThatItCoversTooLittle) {
+  for (const char* name : kTrials) {
+    const HeadingData& d = dataOf(name);
+    const ComparisonOptions o;
+    const HeadingModels m =
+        trainHeadingModels(d, neural::splitByTimeBlocks(d.t, d.usable, o.split), o);
+    bool tooShort = false, sectorsMissing = false;
+    for (const std::string& w : m.warnings) {
+      std::printf("%.2s: %s\n", name, w.c_str());
+      tooShort |= w.find("may not carry over") != std::string::npos;
+      sectorsMissing |= w.find("heading sectors") != std::string::npos;
+    }
+    EXPECT_TRUE(tooShort) << name;
+    EXPECT_TRUE(sectorsMissing) << name;
+  }
+}
+
 // Survey, not a verdict (run with --gtest_also_run_disabled_tests; figures in
 // docs/heading-and-network.md, "Known limits"): corrections trained on one trial, judged on the
 // others, 1 s block means RMS / max (deg).

@@ -44,6 +44,7 @@ struct MemberResult {
   double offsetS = 0, truthLagS = 0;
   std::string stopReason;
   double firstStageMse = 0, residualMse = 0;  ///< validation blocks of the training seed, deg^2
+  std::vector<std::string> warnings;          ///< the training seed's coverage warnings
 };
 
 HeadingComparison trainAndJudge(const sim::HeadingScenario& train,
@@ -84,6 +85,7 @@ const MemberResult& resultOf(const std::string& name, std::uint64_t trainSeed) {
   r.stopReason = models.report.stopReason;
   r.firstStageMse = models.report.firstStageValidationMseDeg2;
   r.residualMse = models.report.residualValidationMseDeg2;
+  r.warnings = models.warnings;
   return cache.emplace(key, std::move(r)).first->second;
 }
 
@@ -140,6 +142,8 @@ TEST_P(Family, HeldOutSeedsMeetTheBar) {
     printRow(GetParam(), seed, r);
     EXPECT_GT(r.held.of("network").blocks.count, std::size_t(0.8 * kJudgeS));
     EXPECT_NEAR(r.offsetS, r.truthLagS, kOffsetToleranceS) << "seed " << seed + 1;
+    // A recording like the family's is what a correction carries over from: no coverage warning.
+    EXPECT_TRUE(r.warnings.empty()) << "seed " << seed << ": " << r.warnings.front();
     const Verdict v = judgeBar(r);
     EXPECT_TRUE(v.met) << GetParam() << ", held-out seed " << seed + 1 << ": " << v.why;
   }

@@ -94,6 +94,7 @@ int runTrain(const std::vector<std::string>& argv) {
     std::cout << "held-out comparison (test blocks: " << split.test.size() << " samples)\n"
               << evaluation::formatComparison(held);
   }
+  for (const std::string& w : models.warnings) std::cerr << "magcal train: warning: " << w << "\n";
   std::cerr << "magcal train: " << models.report.epochs << " epochs (" << models.report.stopReason
             << "), model -> " << output << "\n";
   return kOk;
