@@ -155,7 +155,7 @@ report::HeadingSection headingSection() {
   return h;
 }
 
-// A network's loss falling from 1 (no better than no correction) over 60 epochs, the
+// A network's loss falling from 1 (no better than its first stage alone) over 60 epochs, the
 // early-stopping loss levelling off above it.
 std::vector<report::TrainingLossPoint> trainingCurve() {
   std::vector<report::TrainingLossPoint> curve;

@@ -39,8 +39,8 @@ struct HeadingSection {
   double timeOffsetS = 0;
 };
 
-/// The heading-correction network's loss after one training epoch (relative MSE: the correction's
-/// mean squared error over the uncorrected one, so 1 means no better than no correction).
+/// The heading-correction network's loss after one training epoch (relative MSE: its mean squared
+/// error over the one its first stage leaves, so 1 means no better than the first stage alone).
 /// One epoch of the network's training (the session file stores the same points).
 using TrainingLossPoint = io::TrainingLossPoint;
 

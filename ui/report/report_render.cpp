@@ -285,8 +285,9 @@ void trainingSection(Document& d, const ReportModel& m) {
   axes.yFromZero = true;
   d.blocks.push_back(chartsBlock({plotChart(
       T::tr("Loss of the heading-correction network after each of its %1 epochs: mean squared "
-            "heading error relative to the uncorrected one (1 = no better than no correction), "
-            "on the training samples and on the early-stopping blocks that ended the training.")
+            "heading error relative to the one its first stage (the field refinement) leaves "
+            "(1 = no better than the first stage alone), on the training samples and on the "
+            "early-stopping blocks that ended the training.")
           .arg(m.trainingLoss.size()),
       axes, series, 0.42)}));
 }

@@ -17,9 +17,11 @@ namespace magcal::ui {
 
 TrainPage::TrainPage(WizardState& state)
     : s_(state),
-      // The trainer's loss is on targets scaled by their RMS: 1 means no better than no correction.
-      loss_(new TimeChart(tr("Training loss (correction MSE relative to the uncorrected error)"),
-                          tr("epoch"), tr("relative MSE (1 = uncorrected)"), this)),
+      // The trainer's loss is on the residual its first stage leaves, scaled by its RMS: 1 means no
+      // better than the first stage alone.
+      loss_(new TimeChart(
+          tr("Training loss (network MSE relative to the error its first stage leaves)"),
+          tr("epoch"), tr("relative MSE (1 = first stage alone)"), this)),
       table_(new QTableWidget(0, 5, this)),
       status_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -112,13 +114,24 @@ void TrainPage::start() {
   QPointer<TrainPage> self(this);
   // Kept on the training thread too, and read only once it has finished: the report's chart.
   lossHistory_ = std::make_shared<std::vector<neural::TrainProgress>>();
-  options.network.training.progress = [self,
-                                       history = lossHistory_](const neural::TrainProgress& p) {
+  // The ensemble's networks train one after another, each from epoch 1: the chart and the history
+  // show the network in training (the last one's is the report's), never lines drawn back.
+  const int networks = options.network.hidden.size() == 1 ? options.network.ensembleSize : 1;
+  auto member = std::make_shared<int>(0);
+  options.network.training.progress = [self, history = lossHistory_, member,
+                                       networks](const neural::TrainProgress& p) {
+    const bool restarted = !history->empty() && p.epoch <= history->back().epoch;
+    if (restarted || history->empty()) ++*member;
+    if (restarted) history->clear();
     history->push_back(p);
     QMetaObject::invokeMethod(
         qApp,
-        [self, p] {
+        [self, p, restarted, k = *member, networks] {
           if (!self) return;
+          if (restarted) self->loss_->clearAll();
+          if (networks > 1)
+            self->progress_->setFormat(
+                tr("network %1 of %2: epoch %v of at most %m").arg(k).arg(networks));
           self->loss_->append(self->trainSeries_, p.epoch, p.trainMse);
           if (std::isfinite(p.validationMse))
             self->loss_->append(self->validationSeries_, p.epoch, p.validationMse);
@@ -177,7 +190,7 @@ void TrainPage::finished() {
   choice.maxLimitDeg = s_.settings.validateMaxLimitDeg;
   s_.choice = evaluation::chooseHeadingMethod(*s_.selection, *s_.comparison, choice);
   const auto& r = s_.models->report;
-  status_->setText(
+  const QString summary =
       tr("Trained %1 epochs (%2): relative MSE %3 on training, %4 on the early-stopping blocks. "
          "Samples: %6 in all, %7 train, %9 early stopping (both from the training blocks), %8 "
          "validation (choose), %5 test (judge). %10.")
@@ -190,7 +203,13 @@ void TrainPage::finished() {
           .arg(trainSamples_)
           .arg(s_.split.validation.size())
           .arg(earlyStopSamples_)
-          .arg(QString::fromStdString(s_.choice->why)));
+          .arg(QString::fromStdString(s_.choice->why));
+  // Rich text only for the warnings' emphasis; the summary is escaped into it.
+  QString warnings;
+  for (const std::string& w : s_.models->warnings)
+    warnings += tr("<br><b style='color:#b35900'>Warning:</b> %1")
+                    .arg(QString::fromStdString(w).toHtmlEscaped());
+  status_->setText(warnings.isEmpty() ? summary : summary.toHtmlEscaped() + warnings);
   s_.lossImage = loss_->grab().toImage();
   emit completeChanged();
 }

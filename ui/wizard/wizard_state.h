@@ -73,8 +73,8 @@ struct WizardState {
   std::optional<evaluation::HeadingData> headingData;
   // Train
   std::optional<evaluation::HeadingModels> models;
-  /// The network's loss after each epoch (relative MSE: 1 = no better than no correction), for
-  /// the report's training chart.
+  /// The network's loss after each epoch (relative MSE: 1 = no better than its first stage alone),
+  /// for the report's training chart.
   std::vector<neural::TrainProgress> trainingLoss;
   neural::TimeSplit split;
   std::optional<evaluation::HeadingComparison>
