@@ -181,6 +181,7 @@ report::ReportModel reportModelFromWizard(const WizardState& s, const ReportMeta
   }
   for (const auto& p : s.trainingLoss)
     m.trainingLoss.push_back({p.epoch, p.trainMse, p.validationMse});
+  m.trainingWarnings = s.trainingWarnings;
   m.trainingMissingReason = trainingMissingReason(s);
   m.chosenMethod = s.chosenMethod.toStdString();
   if (s.choice) {

@@ -164,6 +164,7 @@ json toJson(const SessionFile& s) {
     loss.push_back(
         {p.epoch, p.train, std::isfinite(p.validation) ? json(p.validation) : json(nullptr)});
   j["training_loss"] = std::move(loss);
+  j["training_warnings"] = s.trainingWarnings;
   return j;
 }
 
@@ -258,6 +259,14 @@ SessionFile sessionFromJson(const json& j, const std::string& source) {
       p.train = r.value(loss[i][1], where, false);
       p.validation = r.value(loss[i][2], where, true);
       s.trainingLoss.push_back(p);
+    }
+  }
+  if (j.contains("training_warnings")) {  // added later: older sessions have none
+    const json& warnings = r.array(j, "training_warnings");
+    for (std::size_t i = 0; i < warnings.size(); ++i) {
+      if (!warnings[i].is_string())
+        r.fail("training_warnings item " + std::to_string(i + 1), "expected text");
+      s.trainingWarnings.push_back(warnings[i].get<std::string>());
     }
   }
   return s;

@@ -53,6 +53,8 @@ struct SessionFile {
   bool validationPassed = false, validationOverridden = false;
   /// The heading network's loss per epoch ("training_loss"; absent in older sessions).
   std::vector<TrainingLossPoint> trainingLoss;
+  /// The training's coverage warnings ("training_warnings"; absent in older sessions).
+  std::vector<std::string> trainingWarnings;
 };
 
 [[nodiscard]] nlohmann::json toJson(const SessionFile& session);

@@ -24,6 +24,12 @@ using namespace magcal;
 
 namespace {
 
+// What core/evaluation/training_coverage.cpp says about a 15 s training (the wizard test's).
+const std::string kShortTrainingWarning =
+    "the training blocks hold 15 s of data with a reference (less than 300 s): a correction "
+    "learned from so little may not carry over to other recordings; record minutes of the unit "
+    "moved as it will be used";
+
 // 100 dpi: a 0.35 mm scatter dot is ~3 px, enough to count; a page renders in ~0.1 s.
 constexpr int kDpi = 100;
 // The band kept white: inside the 18 mm margins, beyond the footer (11 mm from the bottom).
@@ -244,9 +250,11 @@ class ReportPdfTest : public QObject {
     auto trained = broadSession();
     trained.reference = {"xsens", "/dev/ttyUSB1", 115200, "xsens on /dev/ttyUSB1"};
     trained.trainingLoss = trainingCurve();
+    trained.trainingWarnings = {kShortTrainingWarning};
     const QString trainedPath = d + "/session-trained.json";
     ui::writeSessionFile(trainedPath.toStdString(), trained);
     const auto back = ui::readSessionFile(trainedPath.toStdString());
+    QVERIFY(back.trainingWarnings == trained.trainingWarnings);
     QCOMPARE(back.trainingLoss.size(), trained.trainingLoss.size());
     QCOMPARE(back.trainingLoss.back().validation, trained.trainingLoss.back().validation);
     QString err;
@@ -285,6 +293,7 @@ class ReportPdfTest : public QObject {
       m.heading = headingSection();
       m.chosenMethod = "network";
       m.trainingLoss = trainingCurve();
+      m.trainingWarnings = {kShortTrainingWarning};
       m.validationKnown = m.validationPassed = true;
       m.validateRmsLimitDeg = 1.5;
       m.validateMaxLimitDeg = 4.0;
@@ -302,6 +311,11 @@ class ReportPdfTest : public QObject {
       const QString text = pdfText(pdf).simplified().remove(QLatin1Char(' '));
       const auto& verdict = session.calibration->fit.verdict;
       QVERIFY(!verdict.warnings.empty());
+      // The training's coverage warning, translated like the verdict's.
+      QVERIFY2(text.contains(lang == QLatin1String("zh_CN")
+                                 ? QStringLiteral("训练数据块只含15s带参考的数据")
+                                 : QStringLiteral("maynotcarryovertootherrecordings")),
+               qPrintable(text.right(600)));
       if (lang == QLatin1String("zh_CN")) {
         QVERIFY2(text.contains(QStringLiteral("航向校正网络训练")), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("覆盖：空缺")), qPrintable(text));

@@ -18,8 +18,9 @@ struct Wording {
   const char* translation;  ///< %1.. are the captures (QT_TRANSLATE_NOOP: lupdate finds them)
 };
 
-// The wordings of core/calibration/fit_quality.cpp (verdict) and the solvers' termination
-// (geometric_fit.cpp, dip_fit.cpp, dip_calibration.cpp); keep in step with them.
+// The wordings of core/calibration/fit_quality.cpp (verdict), the solvers' termination
+// (geometric_fit.cpp, dip_fit.cpp, dip_calibration.cpp) and the heading training's coverage
+// (training_coverage.cpp); keep in step with them.
 const Wording kWordings[] = {
     {"radius out of range: field strength " NUM " " UNIT " outside " NUM "\\.\\." NUM " " UNIT,
      QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
@@ -114,6 +115,20 @@ const Wording kWordings[] = {
     {"iteration limit", QT_TRANSLATE_NOOP("magcal::report::CoreMessages", "iteration limit")},
     {"current calibration kept",
      QT_TRANSLATE_NOOP("magcal::report::CoreMessages", "current calibration kept")},
+    // core/evaluation/training_coverage.cpp
+    {"the training blocks cover " NUM " of " NUM " heading sectors of 30 deg \\(too few samples "
+     "in (.+) deg\\): the correction is extrapolated there; record turns through every heading",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
+                       "the training blocks cover %1 of %2 heading sectors of 30 deg (too few "
+                       "samples in %3 deg): the correction is extrapolated there; record turns "
+                       "through every heading")},
+    {"the training blocks hold " NUM " s of data with a reference \\(less than " NUM
+     " s\\): a correction learned from so little may not carry over to other recordings; "
+     "record minutes of the unit moved as it will be used",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
+                       "the training blocks hold %1 s of data with a reference (less than %2 s): "
+                       "a correction learned from so little may not carry over to other "
+                       "recordings; record minutes of the unit moved as it will be used")},
 };
 
 #undef NUM

@@ -44,6 +44,7 @@ ReportModel reportModelFromSession(const ui::SessionFile& s, const std::string& 
   m.validationOverridden = s.validationOverridden;
   const bool hadReference = !s.reference.protocol.empty() || !s.recording.refHeadingDeg.empty();
   m.trainingLoss = s.trainingLoss;
+  m.trainingWarnings = s.trainingWarnings;
   m.trainingMissingReason =
       hadReference ? "the session records no training curve (saved before training, or by an "
                      "older workstation)"

@@ -77,6 +77,8 @@ struct ReportModel {
   /// The network's training curve; empty when no network was trained, and then
   /// trainingMissingReason says why in one sentence (English; translated by the renderer).
   std::vector<TrainingLossPoint> trainingLoss;
+  /// The training's coverage warnings (English, from core; translated when rendered).
+  std::vector<std::string> trainingWarnings;
   std::string trainingMissingReason;
   std::string pathDescription;            ///< the wizard path taken; empty outside the wizard
   std::vector<PathSection> pathSections;  ///< shown after the verdict

@@ -290,6 +290,8 @@ void trainingSection(Document& d, const ReportModel& m) {
             "early-stopping blocks that ended the training.")
           .arg(m.trainingLoss.size()),
       axes, series, 0.42)}));
+  for (const auto& w : m.trainingWarnings)
+    d.blocks.push_back(paragraphBlock(T::tr("Warning: %1").arg(translateCoreMessage(w)), kNote));
 }
 
 double rotationAngleDeg(const Eigen::Matrix3d& r) {

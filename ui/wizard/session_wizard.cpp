@@ -42,6 +42,7 @@ SessionFile sessionFromWizard(const WizardState& st) {
   s.validationOverridden = st.validationOverridden;
   for (const auto& p : st.trainingLoss)
     s.trainingLoss.push_back({p.epoch, p.trainMse, p.validationMse});
+  s.trainingWarnings = st.trainingWarnings;
   s.ahrs.identity = st.deviceIdentity.toStdString();
   if (st.session) {
     for (DeviceRole role : {DeviceRole::Ahrs, DeviceRole::Reference}) {
@@ -76,6 +77,7 @@ void restoreWizard(const SessionFile& s, WizardState& st) {
   st.validationOverridden = s.validationOverridden;
   st.trainingLoss.clear();
   for (const auto& p : s.trainingLoss) st.trainingLoss.push_back({p.epoch, p.train, p.validation});
+  st.trainingWarnings = s.trainingWarnings;
   st.deviceIdentity = QString::fromStdString(s.ahrs.identity);
   // A session made without a reference continues on the magnetometer-only path (the wizard then
   // starts at the fit and goes on to the held-out check, not to the heading pages).

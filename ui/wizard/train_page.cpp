@@ -9,6 +9,7 @@
 #include <QtConcurrent>
 #include <cmath>
 
+#include "ui/report/core_messages.h"
 #include "ui/time_chart.h"
 #include "ui/wizard/pages.h"
 #include "ui/worker_priority.h"
@@ -71,6 +72,7 @@ void TrainPage::start() {
   if (watcher_.isRunning() || !s_.headingData) return;
   s_.models.reset();
   s_.trainingLoss.clear();
+  s_.trainingWarnings.clear();
   s_.comparison.reset();
   s_.selection.reset();
   s_.choice.reset();
@@ -170,6 +172,7 @@ void TrainPage::finished() {
   }
   s_.models = *pending_;
   s_.trainingLoss = *lossHistory_;
+  s_.trainingWarnings = s_.models->warnings;
   s_.comparison = *pendingComparison_;
   s_.selection = *pendingSelection_;
   // The three methods the wizard can write (the Fourier series stays in the report's table).
@@ -208,7 +211,7 @@ void TrainPage::finished() {
   QString warnings;
   for (const std::string& w : s_.models->warnings)
     warnings += tr("<br><b style='color:#b35900'>Warning:</b> %1")
-                    .arg(QString::fromStdString(w).toHtmlEscaped());
+                    .arg(report::translateCoreMessage(w).toHtmlEscaped());
   status_->setText(warnings.isEmpty() ? summary : summary.toHtmlEscaped() + warnings);
   s_.lossImage = loss_->grab().toImage();
   emit completeChanged();

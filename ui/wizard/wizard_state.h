@@ -76,6 +76,8 @@ struct WizardState {
   /// The network's loss after each epoch (relative MSE: 1 = no better than its first stage alone),
   /// for the report's training chart.
   std::vector<neural::TrainProgress> trainingLoss;
+  /// What the training blocks did not cover (HeadingModels::warnings), for the report.
+  std::vector<std::string> trainingWarnings;
   neural::TimeSplit split;
   std::optional<evaluation::HeadingComparison>
       selection;  ///< on the validation blocks: picks the method

@@ -1347,11 +1347,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Training loss (correction MSE relative to the uncorrected error)</source>
+        <source>Training loss (network MSE relative to the error its first stage leaves)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>relative MSE (1 = uncorrected)</source>
+        <source>relative MSE (1 = first stage alone)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

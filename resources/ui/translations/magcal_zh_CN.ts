@@ -1372,6 +1372,14 @@
         <translation>第 %v 轮，最多 %m 轮</translation>
     </message>
     <message>
+        <source>network %1 of %2: epoch %v of at most %m</source>
+        <translation>第 %1/%2 个网络：第 %v 轮，最多 %m 轮</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;b style=&apos;color:#b35900&apos;&gt;Warning:&lt;/b&gt; %1</source>
+        <translation>&lt;br&gt;&lt;b style=&apos;color:#b35900&apos;&gt;警告：&lt;/b&gt;%1</translation>
+    </message>
+    <message>
         <source>Training in the background...</source>
         <translation>正在后台训练...</translation>
     </message>
@@ -1380,12 +1388,12 @@
         <translation>&lt;b style=&apos;color:#d62728&apos;&gt;训练已停止：&lt;/b&gt;%1。按“重新训练”重试。</translation>
     </message>
     <message>
-        <source>Training loss (correction MSE relative to the uncorrected error)</source>
-        <translation>训练损失（校正后均方误差相对未校正误差）</translation>
+        <source>Training loss (network MSE relative to the error its first stage leaves)</source>
+        <translation>训练损失（网络均方误差相对第一级校正后剩余的误差）</translation>
     </message>
     <message>
-        <source>relative MSE (1 = uncorrected)</source>
-        <translation>相对均方误差（1 = 未校正）</translation>
+        <source>relative MSE (1 = first stage alone)</source>
+        <translation>相对均方误差（1 = 仅第一级）</translation>
     </message>
     <message>
         <source>A BP network learns the heading error the ellipsoid fit leaves; it is compared with the deviation table and with no correction on held-out time blocks (validation blocks choose, test blocks judge).</source>
@@ -2297,8 +2305,8 @@
         <translation>相对均方误差</translation>
     </message>
     <message>
-        <source>Loss of the heading-correction network after each of its %1 epochs: mean squared heading error relative to the uncorrected one (1 = no better than no correction), on the training samples and on the early-stopping blocks that ended the training.</source>
-        <translation>航向校正网络在其 %1 个训练轮次中每轮之后的损失：相对于未校正航向误差的均方误差（1 表示不比不校正更好），分别在训练样本和结束训练的早停数据块上计算。</translation>
+        <source>Loss of the heading-correction network after each of its %1 epochs: mean squared heading error relative to the one its first stage (the field refinement) leaves (1 = no better than the first stage alone), on the training samples and on the early-stopping blocks that ended the training.</source>
+        <translation>航向校正网络在其 %1 个训练轮次中每轮之后的损失：相对于其第一级（磁场细化）校正后剩余航向误差的均方误差（1 表示不比仅用第一级更好），分别在训练样本和结束训练的早停数据块上计算。</translation>
     </message>
     <message>
         <source>without a reference IMU there is no true heading to train a network on</source>
@@ -2430,6 +2438,14 @@
     <message>
         <source>current calibration kept</source>
         <translation>保留当前校准</translation>
+    </message>
+    <message>
+        <source>the training blocks cover %1 of %2 heading sectors of 30 deg (too few samples in %3 deg): the correction is extrapolated there; record turns through every heading</source>
+        <translation>训练数据块覆盖了 %2 个 30° 航向扇区中的 %1 个（%3° 样本过少）：这些航向上的校正是外推的；请转过每一个航向进行记录</translation>
+    </message>
+    <message>
+        <source>the training blocks hold %1 s of data with a reference (less than %2 s): a correction learned from so little may not carry over to other recordings; record minutes of the unit moved as it will be used</source>
+        <translation>训练数据块只含 %1 s 带参考的数据（少于 %2 s）：由这么少的数据学到的校正可能无法推广到其他记录；请按实际使用方式移动设备并记录数分钟</translation>
     </message>
     <message>
         <source>chosen: expected heading error %1 deg (sigma %2, bias %3 against %4); reference: lowest held-out residual</source>
