@@ -22,15 +22,13 @@ namespace {
 /// attitude; a compass is read within a few tens of degrees of level.
 constexpr double kMaxReferenceTiltDeg = 45.0;
 
-const char* const kTrials[] = {"01_undisturbed_slow_rotation_A_28p57Hz.csv",
-                               "02_undisturbed_slow_rotation_B_28p57Hz.csv",
-                               "03_undisturbed_slow_rotation_C_28p57Hz.csv",
-                               "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv",
-                               "06_undisturbed_fast_rotation_A_28p57Hz.csv",
-                               "10_undisturbed_slow_translation_A_28p57Hz.csv",
-                               "15_undisturbed_fast_translation_A_28p57Hz.csv",
-                               "24_disturbed_tapping_A_28p57Hz.csv",
-                               "26_disturbed_phone_vibration_A_28p57Hz.csv"};
+// Every heading trial but those with a magnet, whose field changes where the unit moves.
+const std::vector<const char*> kTrials = [] {
+  std::vector<const char*> out;
+  for (const char* name : test::kBroadHeadingTrials)
+    if (std::string(name).find("magnet") == std::string::npos) out.push_back(name);
+  return out;
+}();
 
 HeadingRecording recordingOf(const test::BroadTrial& b, const std::string& name) {
   HeadingRecording r;

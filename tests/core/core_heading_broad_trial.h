@@ -14,6 +14,20 @@
 
 namespace magcal::test {
 
+/// The trials the heading tests read: every undisturbed and vibration/tapping trial, and 28 (a
+/// stationary magnet: the field is disturbed, the motion is not).
+inline const char* const kBroadHeadingTrials[] = {
+    "01_undisturbed_slow_rotation_A_28p57Hz.csv",
+    "02_undisturbed_slow_rotation_B_28p57Hz.csv",
+    "03_undisturbed_slow_rotation_C_28p57Hz.csv",
+    "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv",
+    "06_undisturbed_fast_rotation_A_28p57Hz.csv",
+    "10_undisturbed_slow_translation_A_28p57Hz.csv",
+    "15_undisturbed_fast_translation_A_28p57Hz.csv",
+    "24_disturbed_tapping_A_28p57Hz.csv",
+    "26_disturbed_phone_vibration_A_28p57Hz.csv",
+    "28_disturbed_stationary_magnet_A_28p57Hz.csv"};
+
 struct BroadTrial {
   std::vector<heading::ImuSample> samples;  // FRD (BROAD's z-up sensor frame with y, z negated)
   std::vector<Eigen::Quaterniond> ref;      // sensor (z up) to ENU, NaN where tracking was lost

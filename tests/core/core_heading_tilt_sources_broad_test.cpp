@@ -73,16 +73,7 @@ Inclination measure(const char* file) {
 // The robust filter alone is better still on every trial here but much worse under sustained
 // acceleration (docs/heading-and-network.md), which BROAD lacks.
 TEST(TiltOnBroad, DefaultIsWellBelowTheOlderDefaultsOnRealRecordings) {
-  const char* const files[] = {"01_undisturbed_slow_rotation_A_28p57Hz.csv",
-                               "02_undisturbed_slow_rotation_B_28p57Hz.csv",
-                               "03_undisturbed_slow_rotation_C_28p57Hz.csv",
-                               "04_undisturbed_slow_rotation_with_breaks_A_28p57Hz.csv",
-                               "06_undisturbed_fast_rotation_A_28p57Hz.csv",
-                               "10_undisturbed_slow_translation_A_28p57Hz.csv",
-                               "15_undisturbed_fast_translation_A_28p57Hz.csv",
-                               "24_disturbed_tapping_A_28p57Hz.csv",
-                               "26_disturbed_phone_vibration_A_28p57Hz.csv",
-                               "28_disturbed_stationary_magnet_A_28p57Hz.csv"};
+  const auto& files = test::kBroadHeadingTrials;
   double sumNow = 0, sumSession8 = 0, sumBefore = 0;
   std::printf(
       "| trial | default | session 8 | before session 8 | robust 6D alone "

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "core/neural/heading_model.h"
@@ -262,10 +263,15 @@ TEST(HeadingModel, LearnsTheResidualOfAFirstStageAndDropsAUselessOne) {
                std::invalid_argument);
 }
 
-// A field-refinement first stage is part of the model: saved, loaded and in the device array.
-TEST(HeadingModel, AFieldRefinementFirstStageTravelsWithTheModel) {
+// 2000 samples over every heading with a small tilt and the field that goes with them, every
+// fifth one for validation; target(i, h) gives the wanted correction (deg) at heading h (rad).
+namespace {
+struct FieldSamples {
   std::vector<HeadingInput> in, val;
   std::vector<double> target, valTarget;
+};
+FieldSamples fieldSamples(const std::function<double(int, double)>& target) {
+  FieldSamples s;
   for (int i = 0; i < 2000; ++i) {
     HeadingInput x;
     x.magneticHeadingDeg = std::fmod(i * 7.3, 360.0);
@@ -273,9 +279,17 @@ TEST(HeadingModel, AFieldRefinementFirstStageTravelsWithTheModel) {
     x.pitchRad = 0.04 * std::cos(i * 0.017);
     const double h = x.magneticHeadingDeg * M_PI / 180.0;
     x.field = Eigen::Vector3d(25 * std::cos(h), -25 * std::sin(h), 43);
-    (i % 5 == 0 ? val : in).push_back(x);
-    (i % 5 == 0 ? valTarget : target).push_back(0.5 * std::sin(2 * h) + 0.3);
+    (i % 5 == 0 ? s.val : s.in).push_back(x);
+    (i % 5 == 0 ? s.valTarget : s.target).push_back(target(i, h));
   }
+  return s;
+}
+}  // namespace
+
+// A field-refinement first stage is part of the model: saved, loaded and in the device array.
+TEST(HeadingModel, AFieldRefinementFirstStageTravelsWithTheModel) {
+  const auto [in, val, target, valTarget] =
+      fieldSamples([](int, double h) { return 0.5 * std::sin(2 * h) + 0.3; });
   const magcal::heading::FieldRefinement field = magcal::heading::FieldRefinement::fromParameters(
       {0.01, 0.005, 0, 0.005, -0.01, 0, 0, 0, 0, 0.2, -0.1, 0, 0.3});
   HeadingModelOptions o;
@@ -305,16 +319,8 @@ TEST(HeadingModel, AFieldRefinementFirstStageTravelsWithTheModel) {
 // A first stage that makes the validation blocks worse than no correction is dropped with the
 // residual: the model then corrects nothing.
 TEST(HeadingModel, ACorrectionNoBetterThanNoneIsDropped) {
-  std::vector<HeadingInput> in, val;
-  std::vector<double> target, valTarget;
-  for (int i = 0; i < 2000; ++i) {
-    HeadingInput x;
-    x.magneticHeadingDeg = std::fmod(i * 7.3, 360.0);
-    const double h = x.magneticHeadingDeg * M_PI / 180.0;
-    x.field = Eigen::Vector3d(25 * std::cos(h), -25 * std::sin(h), 43);
-    (i % 5 == 0 ? val : in).push_back(x);
-    (i % 5 == 0 ? valTarget : target).push_back(0.3 * std::sin(i * 12.9898));  // unlearnable
-  }
+  const auto [in, val, target, valTarget] =
+      fieldSamples([](int i, double) { return 0.3 * std::sin(i * 12.9898); });  // unlearnable
   // A first stage fitted elsewhere: 2 deg off everywhere here.
   const magcal::heading::FieldRefinement off =
       magcal::heading::FieldRefinement::fromParameters({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.0});
