@@ -1,12 +1,13 @@
 // Heading engine speed: training the BP network (goal: 1-10-1 and the default heading model on
-// 10k samples converge in under 2 s on one core), the attitude filter per sample, time alignment,
-// the recordings' tilt.
+// 10k samples converge in under 2 s on one core), the field-refinement first stage, the attitude
+// filter per sample, time alignment, the recordings' tilt.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "core/evaluation/heading_data.h"
 #include "core/heading/attitude_ekf.h"
+#include "core/heading/field_refinement.h"
 #include "core/heading/robust_attitude_tilt.h"
 #include "core/heading/time_alignment.h"
 #include "core/neural/heading_model.h"
@@ -94,6 +95,26 @@ BENCHMARK(BM_TrainDefaultHeadingModel_10k)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+
+// The network's default first stage: the field refinement fitted on the walk's training blocks.
+void BM_FieldRefinementFit(benchmark::State& state) {
+  const evaluation::HeadingData& d = walkData();
+  const neural::TimeSplit split = neural::splitByTimeBlocks(d.t, d.usable);
+  std::vector<Eigen::Vector3d> field;
+  std::vector<heading::Tilt> tilt;
+  std::vector<double> wanted;
+  for (std::size_t i : split.train) {
+    field.push_back(d.inputs[i].field);
+    tilt.push_back({d.inputs[i].rollRad, d.inputs[i].pitchRad});
+    wanted.push_back(std::remainder(d.referenceDeg[i] - d.magneticHeadingDeg[i], 360.0));
+  }
+  for (auto _ : state) {
+    const heading::FieldRefinement f = heading::FieldRefinement::fit(field, tilt, wanted, 50.0);
+    benchmark::DoNotOptimize(f.headingOffsetDeg());
+  }
+  state.SetLabel(std::to_string(field.size()) + " samples");
+}
+BENCHMARK(BM_FieldRefinementFit)->Unit(benchmark::kMillisecond);
 
 void BM_EkfUpdate(benchmark::State& state) {
   const sim::HeadingScenario s = [] {
