@@ -7,6 +7,7 @@
 #include "core/common/input_error.h"
 #include "core/heading/angles.h"
 #include "core/heading/frames.h"
+#include "core/heading/time_alignment.h"
 
 namespace magcal::evaluation {
 namespace {
@@ -38,12 +39,10 @@ struct GappedReference {
 };
 
 GappedReference withGapsMarked(const std::vector<double>& t, const std::vector<double>& deg) {
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < t.size(); ++i) dt.push_back(t[i] - t[i - 1]);
+  const double interval = heading::medianInterval(t);
+  if (interval <= 0) return {t, deg};
+  const double longest = kMaxBridgedGapIntervals * interval;
   GappedReference g;
-  if (dt.empty()) return {t, deg};
-  std::nth_element(dt.begin(), dt.begin() + long(dt.size() / 2), dt.end());
-  const double longest = kMaxBridgedGapIntervals * dt[dt.size() / 2];
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (i > 0 && t[i] - t[i - 1] > longest)
       g.t.push_back(0.5 * (t[i] + t[i - 1])), g.deg.push_back(NAN);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/heading/angles.h"
+#include "core/heading/time_alignment.h"
 
 namespace magcal::evaluation {
 namespace {
@@ -24,15 +25,6 @@ constexpr int kWarnedEmptyRun = 3;
 /// over to other seeds; BROAD's trials, 20-100 s of blocks, did not carry over to each other
 /// (docs/heading-and-network.md, "Sixth attempt").
 constexpr double kMinTrainingS = 300.0;
-
-double medianInterval(const std::vector<double>& t) {
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > t[i - 1]) dt.push_back(t[i] - t[i - 1]);
-  if (dt.empty()) return 0.0;
-  std::nth_element(dt.begin(), dt.begin() + long(dt.size() / 2), dt.end());
-  return dt[dt.size() / 2];
-}
 
 // Longest run of consecutive empty sectors, round the circle.
 int longestEmptyRun(const std::vector<int>& empty) {
@@ -60,7 +52,7 @@ TrainingCoverage trainingCoverage(const HeadingData& d, const std::vector<std::s
     ++perSector[std::size_t(k)];
     ++n;
   }
-  c.seconds = double(n) * medianInterval(d.t);
+  c.seconds = double(n) * heading::medianInterval(d.t);
   const double needed = kMinShareOfEvenSplit * double(n) / TrainingCoverage::kSectors;
   for (int k = 0; k < TrainingCoverage::kSectors; ++k) {
     if (n > 0 && double(perSector[std::size_t(k)]) >= needed)

@@ -11,15 +11,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double medianInterval(const std::vector<double>& t) {
-  std::vector<double> d;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > t[i - 1]) d.push_back(t[i] - t[i - 1]);
-  if (d.empty()) return 0;
-  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-  return d[d.size() / 2];
-}
-
 std::vector<double> boxcar(const std::vector<double>& v, int half) {
   if (half <= 0) return v;
   std::vector<double> out(v.size(), kNaN);
@@ -49,6 +40,15 @@ double correlationAt(const std::vector<double>& a, const std::vector<double>& r,
 }
 
 }  // namespace
+
+double medianInterval(const std::vector<double>& t) {
+  std::vector<double> d;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > t[i - 1]) d.push_back(t[i] - t[i - 1]);
+  if (d.empty()) return 0;
+  std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
 
 std::vector<double> resampleLinear(const std::vector<double>& t, const std::vector<double>& v,
                                    const std::vector<double>& query) {

@@ -31,6 +31,10 @@ struct AlignmentResult {
                                              const std::vector<double>& r,
                                              const AlignmentOptions& options = {});
 
+/// Median of the positive successive differences of a time series (s); 0 when there are none.
+/// Repeated timestamps are skipped, so a duplicated row does not halve the figure.
+[[nodiscard]] double medianInterval(const std::vector<double>& t);
+
 /// Heading rate (deg/s) of a heading series (deg), by central differences of the unwrapped heading.
 [[nodiscard]] std::vector<double> headingRateDegS(const std::vector<double>& t,
                                                   const std::vector<double>& headingDeg);
