@@ -1,7 +1,6 @@
 #include "core/heading/field_refinement.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -16,15 +15,9 @@ constexpr int kParameters = 13;  // linear 9, offset 3, heading offset 1
 /// otherwise switch the prior off).
 constexpr double kMinResidualVarianceDeg2 = 1e-4;
 
-Eigen::Matrix3d levelling(const Tilt& tilt) {
-  return (Eigen::AngleAxisd(tilt.pitchRad, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(tilt.rollRad, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-// Gradient (deg per uT, body frame) of the tilt-compensated heading at field m.
-Eigen::Vector3d headingGradient(const Eigen::Vector3d& m, const Eigen::Matrix3d& level) {
-  const Eigen::Vector3d l = level * m;
+// Gradient (deg per uT, body frame) of the tilt-compensated heading at a field whose levelled
+// form is l.
+Eigen::Vector3d headingGradient(const Eigen::Vector3d& l, const Eigen::Matrix3d& level) {
   const double h2 = std::max(l.x() * l.x() + l.y() * l.y(), 1e-12);
   return level.transpose() * Eigen::Vector3d(l.y(), -l.x(), 0.0) * (kDegPerRad / h2);
 }
@@ -53,7 +46,7 @@ FieldRefinement FieldRefinement::fit(const std::vector<Eigen::Vector3d>& field,
   std::vector<Eigen::Matrix3d> level(n);
   std::vector<double> baseHeading(n);
   for (std::size_t i = 0; i < n; ++i) {
-    level[i] = levelling(tilt[i]);
+    level[i] = levellingRotation(tilt[i]);
     baseHeading[i] = magneticHeadingDeg(field[i], tilt[i]);
   }
   FieldRefinement r;
@@ -65,11 +58,11 @@ FieldRefinement FieldRefinement::fit(const std::vector<Eigen::Vector3d>& field,
     double sumSq = 0;
     Eigen::Matrix<double, kParameters, 1> row;
     for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3d m = r.refined(field[i]);
+      const Eigen::Vector3d levelled = level[i] * r.refined(field[i]);
       const double model =
-          wrap180(magneticHeadingDeg(m, tilt[i]) - baseHeading[i]) + r.headingOffsetDeg_;
+          wrap180(headingOfLevelledDeg(levelled) - baseHeading[i]) + r.headingOffsetDeg_;
       const double residual = wrap180(wantedDeg[i] - model);
-      const Eigen::Vector3d g = headingGradient(m, level[i]);
+      const Eigen::Vector3d g = headingGradient(levelled, level[i]);
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) row[3 * a + c] = g[a] * field[i][c];
       row.segment<3>(9) = g;

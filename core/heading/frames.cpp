@@ -76,12 +76,18 @@ Eigen::Vector3d downInBody(const Tilt& tilt) {
   return {-sp, sr * cp, cr * cp};
 }
 
+Eigen::Matrix3d levellingRotation(const Tilt& tilt) {
+  return (Eigen::AngleAxisd(tilt.pitchRad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(tilt.rollRad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+double headingOfLevelledDeg(const Eigen::Vector3d& levelled) {
+  return wrap360(std::atan2(-levelled.y(), levelled.x()) * kDegPerRad);
+}
+
 double magneticHeadingDeg(const Eigen::Vector3d& m, const Tilt& tilt) {
-  // Level the field with pitch and roll only: m_level = Ry(p) Rx(r) m = Rz(-psi) (H, 0, V).
-  const Eigen::Vector3d level = (Eigen::AngleAxisd(tilt.pitchRad, Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(tilt.rollRad, Eigen::Vector3d::UnitX())) *
-                                m;
-  return wrap360(std::atan2(-level.y(), level.x()) * kDegPerRad);
+  return headingOfLevelledDeg(levellingRotation(tilt) * m);
 }
 
 Eigen::Quaterniond fromEuler(double yawRad, double pitchRad, double rollRad) {

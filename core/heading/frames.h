@@ -52,6 +52,13 @@ struct Tilt {
 /// normalised (tiltFromAccelerometer(-downInBody(t)) gives t back).
 [[nodiscard]] Eigen::Vector3d downInBody(const Tilt& tilt);
 
+/// The rotation that levels a body vector with pitch and roll only, Ry(pitch) Rx(roll): a field
+/// m levels to Rz(-heading) (H, 0, V).
+[[nodiscard]] Eigen::Matrix3d levellingRotation(const Tilt& tilt);
+
+/// Heading (deg, 0..360) of a field already levelled by levellingRotation.
+[[nodiscard]] double headingOfLevelledDeg(const Eigen::Vector3d& levelled);
+
 /// Tilt-compensated magnetic heading (deg, 0..360) from a calibrated field in FRD and the tilt.
 [[nodiscard]] double magneticHeadingDeg(const Eigen::Vector3d& magFrd, const Tilt& tilt);
 
