@@ -51,6 +51,19 @@ std::vector<Candidate> fitCandidates(const std::vector<Eigen::Vector3d>& samples
   return candidates;
 }
 
+// The gyroscope's word on the choice (model_choice.h: confirmWithGyroscope), when the samples
+// carry gyroscope, accelerometer and time stamps and the residual rule had a choice to make.
+std::size_t withGyroscope(std::vector<Candidate>& candidates, std::size_t chosen,
+                          const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
+                          const std::vector<bool>* excluded) {
+  if (candidates.size() < 2) return chosen;
+  // The residual rule's choice corrects the gyroscope's large errors first (gyro_heading.h).
+  const auto check =
+      GyroHeadingCheck::build(samples, options.gyroscope, options.accelerometer, options.time,
+                              excluded, &candidates[chosen].calibration);
+  return check ? confirmWithGyroscope(candidates, chosen, *check) : chosen;
+}
+
 // The current calibration as a "fit" that does not move: its information at that point tells
 // the verdict what these samples determine.
 FitResult summariseKeep(const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
@@ -216,6 +229,7 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
   HeadingProbe heading = headingProbe(samples, options, context);
   Choice choice =
       chooseCandidate(candidates, heading, context.observability.narrow(), context.gapsPercent);
+  std::optional<std::vector<bool>> excludedFromChoice;
   if (robust && !candidates[choice.chosen].keep()) {
     // Samples the robust fit rejects (outliers, transient windows) are left out of a second
     // pass, so they shape neither the fit nor the choice.
@@ -229,8 +243,13 @@ FitResult fitCalibration(const std::vector<Eigen::Vector3d>& samples, const FitO
       choice =
           chooseCandidate(candidates, heading, context.observability.narrow(), context.gapsPercent);
       dipFit = wantsDipFit();  // the inliers may show the narrow tilt the outliers hid
+      excludedFromChoice = first.rejected;
     }
   }
+  // The joint dip fit (narrow tilt with accelerometer) makes its own choice below.
+  if (!dipFit)
+    choice.chosen = withGyroscope(candidates, choice.chosen, samples, options,
+                                  excludedFromChoice ? &*excludedFromChoice : nullptr);
   if (dipFit && robust && !candidates[choice.chosen].keep())
     if (auto r =
             dipFitOnInliers(samples, options, candidates[choice.chosen].calibration, rejection))

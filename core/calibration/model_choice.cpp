@@ -200,6 +200,39 @@ Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& h
   return {chosen, ref};
 }
 
+std::size_t confirmWithGyroscope(std::vector<Candidate>& candidates, std::size_t chosen,
+                                 const GyroHeadingCheck& check) {
+  for (auto& c : candidates) c.gyroHeading = check.score(c.calibration);
+  const auto t = [&](std::size_t better, std::size_t than) {
+    return gyroHeadingT(*candidates[better].gyroHeading, *candidates[than].gyroHeading);
+  };
+  const std::size_t residualChoice = chosen;
+  std::size_t best = chosen;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (t(i, residualChoice) > kGyroHeadingSignificance &&
+        (best == residualChoice ||
+         candidates[i].gyroHeading->rmsDeg < candidates[best].gyroHeading->rmsDeg))
+      best = i;
+  chosen = best;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    Candidate& c = candidates[i];
+    std::string why = "; gyroscope heading " + fmt(c.gyroHeading->rmsDeg, 2) + " deg";
+    if (i != residualChoice) {
+      const double ti = t(i, residualChoice);
+      why += " (" + fmt(std::abs(ti), 1) + " sigma " + (ti >= 0 ? "more" : "less") +
+             " consistent than " + nameOf(candidates[residualChoice]) + ")";
+    }
+    if (i == chosen && i != residualChoice) why += ": the gyroscope's choice";
+    if (i == residualChoice && i != chosen) why += ": overruled by the gyroscope";
+    if (i == chosen && c.note.rfind("refused: ", 0) == 0)
+      c.note.replace(0, 9, "chosen: ");
+    else if (i != chosen && c.note.rfind("chosen: ", 0) == 0)
+      c.note.replace(0, 8, "refused: ");
+    c.note += why;
+  }
+  return chosen;
+}
+
 double referenceModelErrorDeg(const std::vector<Candidate>& candidates, std::size_t chosen,
                               const HeadingProbe& heading, double gapsPercent) {
   const Candidate& c = candidates[chosen];

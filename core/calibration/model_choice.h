@@ -19,12 +19,14 @@
 // they only add candidates (gyroscope) or tighten a candidate's sigma.
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/calibration/fit.h"
 #include "core/calibration/fit_context.h"
 #include "core/calibration/geometric_fit.h"
+#include "core/calibration/gyro_heading.h"
 
 namespace magcal {
 
@@ -69,6 +71,8 @@ struct Candidate {
   std::vector<double> heldOutFoldMse;  ///< per cross-validation fold (fit::CrossValidation)
   double noiseSigmaDeg = 0.0, coverageSigmaDeg = 0.0;
   double biasDeg = 0.0, expectedErrorDeg = 0.0, changeDeg = 0.0;
+  std::optional<GyroHeadingScore>
+      gyroHeading;  ///< with gyroscope and accelerometer (gyro_heading.h)
   std::string note;
   [[nodiscard]] double sigmaDeg() const;
   [[nodiscard]] bool keep() const { return model == FitModel::Keep; }
@@ -99,6 +103,18 @@ struct Choice {
 /// residual (tilt30 seed 1: diag and full equal on held-out data, heading 0.52 vs 0.24 deg).
 Choice chooseCandidate(std::vector<Candidate>& candidates, const HeadingProbe& heading,
                        bool narrowTilt, double gapsPercent);
+
+/// The gyroscope's word on the choice (with gyroscope, accelerometer and time stamps): the
+/// residual rule's choice gives way to the candidate most consistent with the gyroscope among
+/// those more consistent than it by kGyroHeadingSignificance (keep included). Where the
+/// gyroscope cannot tell them apart the residual rule's choice stands: it sees heading only
+/// through the ellipsoid, the gyroscope sees it directly but with its own noise. (A stricter
+/// variant, keep unless the gyroscope shows the new calibration better, chose keep on BROAD 04
+/// with IMU, 1.933 deg against its goal 1.897, and kept a worse current calibration on 1 of 40
+/// simulated seeds, DISABLED_KeepOrRefitFamily; not adopted.) Fills every candidate's
+/// gyroHeading and adds to the notes; returns the chosen index.
+std::size_t confirmWithGyroscope(std::vector<Candidate>& candidates, std::size_t chosen,
+                                 const GyroHeadingCheck& check);
 
 /// Model error of a chosen candidate that is its own reference (its bias against itself is 0 by
 /// construction): the heading difference to the next richer fitted model (same gyroscope

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "core/calibration/field_uniformity.h"
 #include "core/calibration/fit.h"
 #include "core/calibration/fit_quality.h"
+#include "core/calibration/gyro_heading.h"
 #include "core/calibration/robust_screen.h"
 #include "tests/core/core_calibration_heading_reference.h"
 
@@ -149,8 +151,10 @@ TEST_P(CleanTrial, NoWorseThanRawOrMotionCal) {
 }
 
 // Goal not met on trial 02 (every fit the data support makes heading worse than the factory
-// calibration, and the data do not show it: docs/calibration-method.md). Checked against
-// MotionCal's figure instead, so a regression still fails.
+// calibration, and the data do not show it: neither the magnetometer nor the gyroscope's
+// heading check, gyro_heading.h, which finds keep and full level there, t 1.4:
+// docs/calibration-method.md). Checked against MotionCal's figure instead, so a regression
+// still fails.
 TEST(BroadTrials, Trial02KnownMissStillBeatsMotionCal) {
   for (bool imu : {false, true}) {
     double raw = 0;
@@ -165,9 +169,9 @@ TEST(BroadTrials, Trial02KnownMissStillBeatsMotionCal) {
 INSTANTIATE_TEST_SUITE_P(
     Broad, CleanTrial,
     ::testing::Values(CleanCase{k01, false, 1.93, 1.78}, CleanCase{k01, true, 1.93, 1.78},
-                      CleanCase{k03, false, 3.58, 2.21}, CleanCase{k03, true, 3.58, 2.21},
-                      CleanCase{k04, false, 1.93, 1.86}, CleanCase{k04, true, 1.93, 1.86},
-                      CleanCase{k06, false, 1.88, 1.95}, CleanCase{k06, true, 1.88, 1.95}),
+                      CleanCase{k03, false, 3.58, 2.21}, CleanCase{k03, true, 3.58, 2.21}, CleanCase{k04, false, 1.93, 1.86},
+                      CleanCase{k04, true, 1.93, 1.86}, CleanCase{k06, false, 1.88, 1.95},
+                      CleanCase{k06, true, 1.88, 1.95}),
     [](const auto& info) {
       return std::string("Trial") + std::string(info.param.file).substr(0, 2) +
              (info.param.imu ? "WithImu" : "MagnetometerOnly");
@@ -708,5 +712,75 @@ TEST(BroadTrials, DISABLED_GuardBand28) {
     }
   }
 }
+
+// Does the gyroscope (gyro_heading.h) rank calibrations as the optical reference does? On every
+// BROAD case, for every two of keep, sphere, diag and full (magnetometer-only fits), the
+// gyroscope's paired t against the difference of their optical heading errors: where |t|
+// exceeds kGyroHeadingSignificance, does the more consistent one have the lower optical error?
+// Judged where the optical difference exceeds kOpticalResolutionDeg: a trial's 100-200 one-second
+// blocks give its RMS a relative scatter of 5-7 %, about 0.1 deg, so smaller optical differences
+// are not a ranking either (the 8 significant disagreements are all below 0.07 deg).
+constexpr double kOpticalResolutionDeg = 0.1;
+TEST(BroadTrials, GyroHeadingAgreesWithOpticalWhereBothCanTell) {
+  struct Case {
+    const char* file;
+    double from, to;  // fit and judge window (s); 0, 0: the movement phase
+  };
+  const Case cases[] = {{k01, 0, 0}, {k02, 0, 0},   {k03, 0, 0},   {k04, 0, 0},  {k06, 0, 0},
+                        {k28, 0, 0}, {k32, 40, 89}, {k33, 47, 93}, {k34, 51, 96}};
+  int agree = 0, disagree = 0, unresolved = 0, resolvedAgree = 0, resolvedDisagree = 0;
+  for (const auto& k : cases) {
+    const Recording r = load(k.file);
+    const auto sel = [&](std::size_t i) {
+      return k.to > 0 ? r.rec.time[i] >= k.from && r.rec.time[i] <= k.to
+                      : static_cast<bool>(r.rec.movement[i]);
+    };
+    auto [mag, o] = input(r, sel, true);
+    std::vector<Calibration> cals;
+    std::vector<double> optical;
+    const FitModel models[] = {FitModel::Keep, FitModel::Sphere, FitModel::Diagonal,
+                               FitModel::Full};
+    for (auto m : models) {
+      FitOptions forced = o;
+      forced.model = m;
+      forced.gyroscope.clear();  // magnetometer-only fits; the gyroscope only judges
+      cals.push_back(m == FitModel::Keep ? Calibration{} : fitCalibration(mag, forced).calibration);
+      optical.push_back(headingErrorAgainstReferenceDeg(r.rec, cals.back(), sel));
+    }
+    const auto check =
+        GyroHeadingCheck::build(mag, o.gyroscope, o.accelerometer, o.time, nullptr, &cals[3]);
+    ASSERT_TRUE(check);
+    std::vector<GyroHeadingScore> scores;
+    for (const auto& c : cals) scores.push_back(check->score(c));
+    std::printf("%.2s (gyroscope response %s):", k.file,
+                check->regressesResponse() ? "regressed" : "not regressed");
+    for (std::size_t a = 0; a < cals.size(); ++a)
+      std::printf(" %s %.3f/%.2f", toString(models[a]).c_str(), optical[a], scores[a].rmsDeg);
+    std::printf("\n");
+    for (std::size_t a = 0; a < cals.size(); ++a)
+      for (std::size_t b = a + 1; b < cals.size(); ++b) {
+        const double t = gyroHeadingT(scores[a], scores[b]);  // > 0: a more consistent
+        const double d = optical[b] - optical[a];             // > 0: a better optically
+        const bool significant = std::abs(t) > kGyroHeadingSignificance;
+        const bool same = (t > 0) == (d > 0);
+        if (!significant)
+          ++unresolved;
+        else
+          ++(same ? agree : disagree);
+        if (significant && std::abs(d) > kOpticalResolutionDeg)
+          ++(same ? resolvedAgree : resolvedDisagree);
+        std::printf("   %s vs %s: t %+.1f, optical %+.3f deg%s\n", toString(models[a]).c_str(),
+                    toString(models[b]).c_str(), t, d,
+                    significant ? ((t > 0) == (d > 0) ? " agree" : " DISAGREE") : "");
+      }
+  }
+  std::printf(
+      "significant: %d agree, %d disagree; %d not significant; where the optical "
+      "difference exceeds %.1f deg: %d agree, %d disagree\n",
+      agree, disagree, unresolved, kOpticalResolutionDeg, resolvedAgree, resolvedDisagree);
+  EXPECT_EQ(resolvedDisagree, 0);
+  EXPECT_GE(resolvedAgree, 15);  // 22 measured: the check is not silent where it matters
+}
+
 }  // namespace
 }  // namespace magcal
