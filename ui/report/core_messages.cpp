@@ -7,7 +7,6 @@ namespace magcal::report {
 
 namespace {
 
-using C = CoreMessages;
 
 // A figure as core/ formats it, and a unit ("uT", "counts").
 #define NUM "([-+0-9.eE]+)"
@@ -131,8 +130,35 @@ const Wording kWordings[] = {
                        "recordings; record minutes of the unit moved as it will be used")},
 };
 
+// Parts a candidate's note may end with (model_choice.cpp: confirmWithGyroscope), after one of
+// the wordings above: translated on their own, the rest of the note as a message of its own.
+const Wording kSuffixes[] = {
+    {"; gyroscope heading " NUM " deg",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages", "; gyroscope heading %1 deg")},
+    {"; gyroscope heading " NUM " deg: overruled by the gyroscope",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
+                       "; gyroscope heading %1 deg: overruled by the gyroscope")},
+    {"; gyroscope heading " NUM " deg \\(" NUM " sigma more consistent than " UNIT "\\)",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
+                       "; gyroscope heading %1 deg (%2 sigma more consistent than %3)")},
+    {"; gyroscope heading " NUM " deg \\(" NUM " sigma less consistent than " UNIT "\\)",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
+                       "; gyroscope heading %1 deg (%2 sigma less consistent than %3)")},
+    {"; gyroscope heading " NUM " deg \\(" NUM " sigma more consistent than " UNIT
+     "\\): the gyroscope's choice",
+     QT_TRANSLATE_NOOP("magcal::report::CoreMessages",
+                       "; gyroscope heading %1 deg (%2 sigma more consistent than %3): the "
+                       "gyroscope's choice")},
+};
+
 #undef NUM
 #undef UNIT
+
+QString translated(const Wording& w, const QRegularExpressionMatch& match, int firstCapture) {
+  QString out = CoreMessages::tr(w.translation);
+  for (int c = firstCapture; c <= match.lastCapturedIndex(); ++c) out = out.arg(match.captured(c));
+  return out;
+}
 
 }  // namespace
 
@@ -146,10 +172,20 @@ QString translateCoreMessage(const std::string& message) {
   }();
   for (std::size_t i = 0; i < patterns.size(); ++i) {
     const auto match = patterns[i].match(text);
-    if (!match.hasMatch()) continue;
-    QString out = C::tr(kWordings[i].translation);
-    for (int c = 1; c <= match.lastCapturedIndex(); ++c) out = out.arg(match.captured(c));
+    if (match.hasMatch()) return translated(kWordings[i], match, 1);
+  }
+  static const std::vector<QRegularExpression> suffixes = [] {
+    std::vector<QRegularExpression> out;
+    for (const auto& w : kSuffixes)
+      out.emplace_back(QStringLiteral("^(.*)") + QString::fromLatin1(w.pattern) +
+                       QStringLiteral("$"));
     return out;
+  }();
+  for (std::size_t i = 0; i < suffixes.size(); ++i) {
+    const auto match = suffixes[i].match(text);
+    if (match.hasMatch())
+      return translateCoreMessage(match.captured(1).toStdString()) +
+             translated(kSuffixes[i], match, 2);
   }
   return text;
 }

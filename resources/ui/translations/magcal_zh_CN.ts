@@ -2463,6 +2463,26 @@
         <source>refused: expected heading error %1 deg (sigma %2, bias %3 against %4)</source>
         <translation>未选：预期航向误差 %1°（σ %2，相对 %4 的偏差 %3）</translation>
     </message>
+    <message>
+        <source>; gyroscope heading %1 deg</source>
+        <translation>；陀螺仪航向残差 %1°</translation>
+    </message>
+    <message>
+        <source>; gyroscope heading %1 deg: overruled by the gyroscope</source>
+        <translation>；陀螺仪航向残差 %1°：被陀螺仪否决</translation>
+    </message>
+    <message>
+        <source>; gyroscope heading %1 deg (%2 sigma more consistent than %3)</source>
+        <translation>；陀螺仪航向残差 %1°（与陀螺仪的一致性比 %3 高 %2σ）</translation>
+    </message>
+    <message>
+        <source>; gyroscope heading %1 deg (%2 sigma less consistent than %3)</source>
+        <translation>；陀螺仪航向残差 %1°（与陀螺仪的一致性比 %3 低 %2σ）</translation>
+    </message>
+    <message>
+        <source>; gyroscope heading %1 deg (%2 sigma more consistent than %3): the gyroscope&apos;s choice</source>
+        <translation>；陀螺仪航向残差 %1°（与陀螺仪的一致性比 %3 高 %2σ）：由陀螺仪选定</translation>
+    </message>
 </context>
 <context>
     <name>magcal::ui::ExportDialog</name>
