@@ -1,6 +1,8 @@
 // Hard iron from the gyroscope (core/calibration/gyro_hard_iron.h): cost of the estimate with
-// its lag search, and of a full auto fit that uses it, on BROAD trial 32's 40-89 s segment
-// (1400 samples) repeated to N samples (time stamps continued).
+// its lag search, and of a full auto fit that uses it; the gyroscope heading check
+// (gyro_heading.h: pairs built once, then one score per candidate) and the auto fit with
+// gyroscope and accelerometer, which runs it. On BROAD trial 32's 40-89 s segment (1400
+// samples) repeated to N samples (time stamps continued).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -10,11 +12,12 @@
 
 #include "core/calibration/fit.h"
 #include "core/calibration/gyro_hard_iron.h"
+#include "core/calibration/gyro_heading.h"
 
 namespace {
 
 struct Segment {
-  std::vector<Eigen::Vector3d> mag, gyro;
+  std::vector<Eigen::Vector3d> mag, gyro, acc;
   std::vector<double> time;
 };
 
@@ -32,6 +35,7 @@ Segment segment(std::size_t n) {
       if (v[0] < 40 || v[0] > 89) continue;
       s.time.push_back(v[0]);
       s.mag.emplace_back(v[1], v[2], v[3]);
+      s.acc.emplace_back(v[4], v[5], v[6]);
       s.gyro.emplace_back(v[7], v[8], v[9]);
     }
     return s;
@@ -41,6 +45,7 @@ Segment segment(std::size_t n) {
     const std::size_t k = i % base.mag.size(), lap = i / base.mag.size();
     s.mag.push_back(base.mag[k]);
     s.gyro.push_back(base.gyro[k]);
+    s.acc.push_back(base.acc[k]);
     s.time.push_back(base.time[k] + 60.0 * static_cast<double>(lap));
   }
   return s;
@@ -68,5 +73,27 @@ void BM_AutoFitWithoutGyroscope(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(magcal::fitCalibration(s.mag));
 }
 BENCHMARK(BM_AutoFitWithoutGyroscope)->Arg(1400)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// Seven candidates (keep; sphere, diag, full with and without the gyroscope centre) as the fit
+// scores them.
+void BM_GyroHeadingCheck(benchmark::State& state) {
+  const Segment s = segment(static_cast<std::size_t>(state.range(0)));
+  const magcal::Calibration identity;
+  for (auto _ : state) {
+    auto check = magcal::GyroHeadingCheck::build(s.mag, s.gyro, s.acc, s.time, nullptr, &identity);
+    for (int c = 0; c < 7; ++c) benchmark::DoNotOptimize(check->score(identity));
+  }
+}
+BENCHMARK(BM_GyroHeadingCheck)->Arg(1400)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_AutoFitWithImu(benchmark::State& state) {
+  const Segment s = segment(static_cast<std::size_t>(state.range(0)));
+  magcal::FitOptions o;
+  o.gyroscope = s.gyro;
+  o.accelerometer = s.acc;
+  o.time = s.time;
+  for (auto _ : state) benchmark::DoNotOptimize(magcal::fitCalibration(s.mag, o));
+}
+BENCHMARK(BM_AutoFitWithImu)->Arg(1400)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
