@@ -105,6 +105,9 @@ struct ModelCandidate {
   double headingSigmaDeg = 0.0;   ///< noise + coverage 1-sigma of its heading (model_choice.h)
   double headingBiasDeg = 0.0;    ///< model error: its heading bias against the reference model
   double expectedHeadingErrorDeg = 0.0;  ///< sqrt(sigma^2 + bias^2): what the choice minimises
+  /// With gyroscope and accelerometer (gyro_heading.h): the RMS pair residual (deg) and the
+  /// paired t against the residual rule's choice (> 0: more consistent; 0 for that choice).
+  std::optional<double> gyroHeadingRmsDeg = std::nullopt, gyroHeadingT = std::nullopt;
 };
 
 /// The parts of the predicted heading error (deg, 1 sigma, RMS over level headings).

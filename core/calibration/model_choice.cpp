@@ -218,7 +218,7 @@ std::size_t confirmWithGyroscope(std::vector<Candidate>& candidates, std::size_t
     Candidate& c = candidates[i];
     std::string why = "; gyroscope heading " + fmt(c.gyroHeading->rmsDeg, 2) + " deg";
     if (i != residualChoice) {
-      const double ti = t(i, residualChoice);
+      const double ti = c.gyroHeadingT = t(i, residualChoice);
       why += " (" + fmt(std::abs(ti), 1) + " sigma " + (ti >= 0 ? "more" : "less") +
              " consistent than " + nameOf(candidates[residualChoice]) + ")";
     }
@@ -265,6 +265,10 @@ std::vector<ModelCandidate> reportRows(const std::vector<Candidate>& candidates,
     m.headingSigmaDeg = c.sigmaDeg();
     m.headingBiasDeg = c.biasDeg;
     m.expectedHeadingErrorDeg = c.expectedErrorDeg;
+    if (c.gyroHeading) {
+      m.gyroHeadingRmsDeg = c.gyroHeading->rmsDeg;
+      m.gyroHeadingT = c.gyroHeadingT;
+    }
     rows.push_back(m);
   }
   return rows;

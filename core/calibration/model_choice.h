@@ -73,6 +73,8 @@ struct Candidate {
   double biasDeg = 0.0, expectedErrorDeg = 0.0, changeDeg = 0.0;
   std::optional<GyroHeadingScore>
       gyroHeading;  ///< with gyroscope and accelerometer (gyro_heading.h)
+  double gyroHeadingT =
+      0.0;  ///< paired t against the residual rule's choice (> 0: more consistent)
   std::string note;
   [[nodiscard]] double sigmaDeg() const;
   [[nodiscard]] bool keep() const { return model == FitModel::Keep; }

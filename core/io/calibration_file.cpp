@@ -232,7 +232,7 @@ json toJson(const CalibrationFile& file) {
                   {"warnings", f.verdict.warnings}};
   j["rejection"] = rejectionJson(f.rejection);
   json candidates = json::array();
-  for (const auto& m : f.candidates)
+  for (const auto& m : f.candidates) {
     candidates.push_back({{"model", toString(m.model)},
                           {"held_out_rms", m.heldOutRms},
                           {"train_rms", m.trainRms},
@@ -243,6 +243,11 @@ json toJson(const CalibrationFile& file) {
                           {"heading_sigma_deg", m.headingSigmaDeg},
                           {"heading_bias_deg", m.headingBiasDeg},
                           {"expected_heading_error_deg", m.expectedHeadingErrorDeg}});
+    if (m.gyroHeadingRmsDeg) {
+      candidates.back()["gyroscope_heading_rms_deg"] = *m.gyroHeadingRmsDeg;
+      candidates.back()["gyroscope_heading_t"] = m.gyroHeadingT.value_or(0.0);
+    }
+  }
   j["candidates"] = candidates;
   j["solver"] = {{"iterations", f.iterations},
                  {"termination", f.terminationReason},
@@ -390,6 +395,8 @@ CalibrationFile calibrationFromJson(const json& j, const std::string& source) {
       m.headingSigmaDeg = r.optionalNumber(c, "heading_sigma_deg").value_or(0.0);
       m.headingBiasDeg = r.optionalNumber(c, "heading_bias_deg").value_or(0.0);
       m.expectedHeadingErrorDeg = r.optionalNumber(c, "expected_heading_error_deg").value_or(0.0);
+      m.gyroHeadingRmsDeg = r.optionalNumber(c, "gyroscope_heading_rms_deg");
+      m.gyroHeadingT = r.optionalNumber(c, "gyroscope_heading_t");
       f.candidates.push_back(m);
     }
   }

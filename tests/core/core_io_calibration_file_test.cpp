@@ -254,6 +254,8 @@ TEST(CalibrationFileTest, KeepRejectionAndHeadingPartsRoundTrip) {
   x.rangesInSeconds = true;
   x.ranges = {{30.0, 32.9, 30}};
   original.fit.candidates[0].headingChangeDeg = 1.5;
+  original.fit.candidates[0].gyroHeadingRmsDeg = 4.43;
+  original.fit.candidates[0].gyroHeadingT = -2.6;
   writeCalibrationFile(path, original);
   const auto back = readCalibrationFile(path);
   EXPECT_EQ(back.fit.model, magcal::FitModel::Keep);
@@ -265,6 +267,9 @@ TEST(CalibrationFileTest, KeepRejectionAndHeadingPartsRoundTrip) {
   EXPECT_DOUBLE_EQ(back.fit.rejection.ranges[0].end, 32.9);
   EXPECT_TRUE(back.fit.rejection.rangesInSeconds);
   EXPECT_DOUBLE_EQ(back.fit.candidates[0].headingChangeDeg, 1.5);
+  EXPECT_EQ(back.fit.candidates[0].gyroHeadingRmsDeg, 4.43);
+  EXPECT_EQ(back.fit.candidates[0].gyroHeadingT, -2.6);
+  EXPECT_FALSE(back.fit.candidates[1].gyroHeadingRmsDeg);  // no gyroscope: no key, none read
 
   // A broken limit is refused with the key named.
   auto j = nlohmann::json::parse(std::ifstream(path));
