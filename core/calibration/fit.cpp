@@ -52,15 +52,20 @@ std::vector<Candidate> fitCandidates(const std::vector<Eigen::Vector3d>& samples
 }
 
 // The gyroscope's word on the choice (model_choice.h: confirmWithGyroscope), when the samples
-// carry gyroscope, accelerometer and time stamps and the residual rule had a choice to make.
+// (or the stream they were picked from) carry gyroscope, accelerometer and time stamps and the
+// residual rule had a choice to make. The stream's own outliers are not known: it is taken whole.
 std::size_t withGyroscope(std::vector<Candidate>& candidates, std::size_t chosen,
                           const std::vector<Eigen::Vector3d>& samples, const FitOptions& options,
                           const std::vector<bool>* excluded) {
   if (candidates.size() < 2) return chosen;
   // The residual rule's choice corrects the gyroscope's large errors first (gyro_heading.h).
+  const Calibration* bootstrap = &candidates[chosen].calibration;
+  const auto& stream = options.motionStream;
   const auto check =
-      GyroHeadingCheck::build(samples, options.gyroscope, options.accelerometer, options.time,
-                              excluded, &candidates[chosen].calibration);
+      stream ? GyroHeadingCheck::build(stream->mag, stream->gyroscope, stream->accelerometer,
+                                       stream->time, nullptr, bootstrap)
+             : GyroHeadingCheck::build(samples, options.gyroscope, options.accelerometer,
+                                       options.time, excluded, bootstrap);
   return check ? confirmWithGyroscope(candidates, chosen, *check) : chosen;
 }
 

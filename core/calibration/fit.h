@@ -39,6 +39,14 @@ struct FitOptions {
   /// (gyro_hard_iron.h) as the centre prior, independent of coverage and shape.
   std::vector<Eigen::Vector3d> gyroscope;
   std::vector<double> time;
+  /// Optional: the continuous stream the samples were picked from (the wizard keeps spaced
+  /// samples only), for the gyroscope heading check of the model choice (gyro_heading.h); its
+  /// four columns one per stream sample, time in s. Unset: the samples' own columns.
+  struct MotionStream {
+    std::vector<Eigen::Vector3d> mag, gyroscope, accelerometer;
+    std::vector<double> time;
+  };
+  std::optional<MotionStream> motionStream;
   /// The calibration the device applies now (the "keep" candidate); unset: the samples are raw
   /// readings of an uncorrected sensor (identity, R = mean |m|).
   std::optional<Calibration> current;

@@ -226,6 +226,28 @@ TEST(GyroHeadingChoice, KeepsAGoodCurrentCalibrationAndReplacesABadOne) {
   }
 }
 
+TEST(GyroHeadingChoice, TheStreamBehindSpacedSamplesIsChecked) {
+  // The wizard fits spaced samples (no time base) and passes the stream they came from.
+  const Session s = handMotion(21);
+  std::vector<Eigen::Vector3d> spaced;
+  for (std::size_t i = 0; i < s.mag.size(); i += 10) spaced.push_back(s.mag[i]);
+  FitOptions o;
+  o.expectedDipDeg = kDipDeg;
+  const FitResult alone = fitCalibration(spaced, o);
+  for (const auto& c : alone.candidates) EXPECT_FALSE(c.gyroHeadingRmsDeg);
+  o.motionStream = FitOptions::MotionStream{s.mag, s.gyro, s.acc, s.time};
+  const FitResult checked = fitCalibration(spaced, o);
+  ASSERT_EQ(checked.candidates.size(), alone.candidates.size());
+  for (const auto& c : checked.candidates) EXPECT_TRUE(c.gyroHeadingRmsDeg) << c.note;
+  // The stream sees the raw readings' hard iron as a heading error far beyond the fit's.
+  EXPECT_GT(*checked.candidates.front().gyroHeadingRmsDeg,
+            2 * *checked.candidates.back().gyroHeadingRmsDeg);
+  EXPECT_LT(sim::headingErrorRmsDeg(checked.calibration, s.model, kFieldUt, kDipDeg), 0.3);
+  // A stream whose columns do not match is not used (no check, no crash).
+  o.motionStream->time.pop_back();
+  for (const auto& c : fitCalibration(spaced, o).candidates) EXPECT_FALSE(c.gyroHeadingRmsDeg);
+}
+
 TEST(GyroHeadingChoice, HeldOutSeedsAreNoWorseWithTheGyroscope) {
   // Seeds 101-120, not used above: the whole pipeline with the gyroscope (its centre prior and
   // its word on the choice) against the same samples with the accelerometer only.

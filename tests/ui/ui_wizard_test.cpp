@@ -101,6 +101,11 @@ class WizardTest : public QObject {
         "ms",
         st.raw.size(), fitClock.elapsed(), fitStall.longestStallMs());
     QVERIFY2(st.fit->verdict.pass, st.fit->report().c_str());
+    // The simulated AHRS streams gyroscope, accelerometer and its clock: the collection kept
+    // that stream and the fit's model choice was checked against the gyroscope, as `magcal fit`
+    // does with those columns (core/calibration/gyro_heading.h).
+    QVERIFY(st.stream && st.stream->time.size() > st.raw.size());
+    for (const auto& c : st.fit->candidates) QVERIFY2(c.gyroHeadingRmsDeg, c.note.c_str());
     QVERIFY(wizard.currentPage()->isComplete());
     shot("wizard_3_fit");
     wizard.next();

@@ -93,6 +93,7 @@ void CollectPage::initializePage() {
     s_.session->setSimulatedScenario(sim::Scenario::Tumble);
   acceptance_ = SampleAcceptance(s_.settings.collectTarget, s_.expected.totalUt);
   acc_.clear();
+  stream_ = {};
   view_->clear();
   view_->setUnit(QStringLiteral("uT"));
   targetReached_ = forced_ = false;
@@ -153,6 +154,14 @@ void CollectPage::cleanupPage() {
 void CollectPage::onSamples(const std::vector<Sample>& samples) {
   for (const auto& s : samples) {
     if (!s.mag) continue;
+    // 20 min at 50 Hz: the gyroscope check's pairs need no more, and memory stays bounded.
+    constexpr std::size_t kMaxStreamSamples = 60000;
+    if (s.acc && s.gyr && std::isfinite(s.deviceTime) && stream_.time.size() < kMaxStreamSamples) {
+      stream_.mag.push_back(*s.mag);
+      stream_.accelerometer.push_back(*s.acc);
+      stream_.gyroscope.push_back(*s.gyr);
+      stream_.time.push_back(s.deviceTime);
+    }
     view_->setCurrent(*s.mag);
     if (acceptance_.offer(*s.mag)) {
       view_->appendRaw(*s.mag);
@@ -248,6 +257,7 @@ bool CollectPage::validatePage() {
   s_.acc = acc_;
   s_.acc.resize(s_.raw.size(), Eigen::Vector3d::Constant(std::nan("")));
   s_.collectionForced = forced_ && !targetReached_;
+  s_.stream = stream_.time.empty() ? std::nullopt : std::optional(stream_);
   return true;
 }
 

@@ -104,7 +104,7 @@ void FitPage::start() {
   pending_ = std::make_shared<FitResult>();
   error_ = std::make_shared<QString>();
   // The held-out check (magnetometer only) repeats this fit with the same options.
-  FitOptions options = wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc);
+  FitOptions options = wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc, s_.stream);
   auto flag = cancelFlag_;
   options.cancelled = [flag] { return flag->load(); };
   // The worker gets copies only: the page may be left (and cancel) while it runs.

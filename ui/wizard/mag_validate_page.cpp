@@ -91,7 +91,8 @@ void MagValidatePage::initializePage() {
   limits.gapsLimitPercent =
       s_.collectionForced ? s_.settings.gapsLimitPercent : std::numeric_limits<double>::infinity();
   limits.headingLimitDeg = s_.settings.validateRmsLimitDeg;
-  const FitOptions options = wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc);
+  const FitOptions options =
+      wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc, s_.stream);
   watcher_.setFuture(QtConcurrent::run(
       [raw = s_.raw, acc = s_.acc, all = *s_.fit, options, limits, out = pending_, err = error_] {
         lowerCurrentThreadPriority();

@@ -35,7 +35,8 @@ double mean(const std::vector<double>& v) {
 }  // namespace
 
 FitOptions wizardFitOptions(double expectedFieldUt, double expectedDipDeg,
-                            const std::vector<Eigen::Vector3d>& acc) {
+                            const std::vector<Eigen::Vector3d>& acc,
+                            const std::optional<FitOptions::MotionStream>& stream) {
   FitOptions options;
   options.model = FitModel::Auto;
   options.expectedFieldStrength = expectedFieldUt;
@@ -43,6 +44,7 @@ FitOptions wizardFitOptions(double expectedFieldUt, double expectedDipDeg,
   const bool haveAcc = !acc.empty() && std::all_of(acc.begin(), acc.end(),
                                                    [](const auto& a) { return a.allFinite(); });
   if (haveAcc) options.accelerometer = acc;
+  options.motionStream = stream;
   return options;
 }
 

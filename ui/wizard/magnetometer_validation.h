@@ -50,9 +50,10 @@ struct MagnetometerValidation {
 };
 
 /// The fit options the wizard uses (auto model, expected field and dip; accelerometer when every
-/// sample has one).
+/// sample has one; the collection's stream for the gyroscope heading check when it has one).
 FitOptions wizardFitOptions(double expectedFieldUt, double expectedDipDeg,
-                            const std::vector<Eigen::Vector3d>& acc);
+                            const std::vector<Eigen::Vector3d>& acc,
+                            const std::optional<FitOptions::MotionStream>& stream = std::nullopt);
 
 /// `allFit` is the fit on all of `raw` (what would be written); throws what fitCalibration throws.
 MagnetometerValidation validateOnHeldOutSamples(const std::vector<Eigen::Vector3d>& raw,

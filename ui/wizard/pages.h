@@ -74,6 +74,7 @@ class CollectPage : public QWizardPage {
   WizardState& s_;
   SampleAcceptance acceptance_;
   std::vector<Eigen::Vector3d> acc_;
+  FitOptions::MotionStream stream_;  ///< every sample with gyroscope, accelerometer, device time
   PointCloudView* view_;
   QLabel* figures_;
   QLabel* hint_;

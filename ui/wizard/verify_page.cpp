@@ -86,7 +86,8 @@ void VerifyPage::start() {
   verdict_->setText(
       tr("Reading the device's calibration and fitting %1 samples...").arg(s_.raw.size()));
   pending_ = std::make_shared<Outcome>();
-  const FitOptions options = wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc);
+  const FitOptions options =
+      wizardFitOptions(s_.expected.totalUt, s_.expected.dipDeg, s_.acc, s_.stream);
   StoredCalibrationLimits limits;
   limits.headingLimitDeg = s_.settings.validateRmsLimitDeg;
   // The link outlives the worker: the page waits for it before it is left (cleanupPage).

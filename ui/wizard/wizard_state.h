@@ -59,6 +59,9 @@ struct WizardState {
   ExpectedField expected;
   // Collect
   std::vector<Eigen::Vector3d> raw, acc;  ///< accepted samples (acc may be empty)
+  /// The whole stream behind them when the AHRS sends gyroscope, accelerometer and its own
+  /// time: the fit's gyroscope heading check (core/calibration/gyro_heading.h) needs it.
+  std::optional<FitOptions::MotionStream> stream;
   bool collectionForced = false;
   // Fit
   std::optional<FitResult> fit;
