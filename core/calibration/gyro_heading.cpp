@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "core/common/time_series.h"
+
 namespace magcal {
 namespace {
 
@@ -14,15 +16,6 @@ constexpr std::size_t kLags = std::size(kGyroHeadingLagsS);
 /// the pairs of one lag a fraction of a second apart share their motion).
 constexpr std::size_t kMaxPairsPerLag = 4000;
 constexpr double kDegPerRad = 180.0 / M_PI;
-
-double medianStep(const std::vector<double>& time) {
-  std::vector<double> d;
-  for (std::size_t i = 1; i < time.size(); ++i)
-    if (time[i] > time[i - 1]) d.push_back(time[i] - time[i - 1]);
-  if (d.empty()) return 0.0;
-  std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
-  return d[d.size() / 2];
-}
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
@@ -74,7 +67,7 @@ std::optional<GyroHeadingCheck> GyroHeadingCheck::integrate(
     const std::vector<Eigen::Vector3d>& accelerometer, const std::vector<double>& time,
     const std::vector<bool>* excluded) {
   const std::size_t n = mag.size();
-  const double step = medianStep(time);
+  const double step = medianInterval(time);
   if (!(step > 0)) return std::nullopt;
   const double maxStep = kGyroHeadingMaxStepIntervals * step;
 

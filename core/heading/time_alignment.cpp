@@ -41,15 +41,6 @@ double correlationAt(const std::vector<double>& a, const std::vector<double>& r,
 
 }  // namespace
 
-double medianInterval(const std::vector<double>& t) {
-  std::vector<double> d;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > t[i - 1]) d.push_back(t[i] - t[i - 1]);
-  if (d.empty()) return 0;
-  std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
-  return d[d.size() / 2];
-}
-
 std::vector<double> resampleLinear(const std::vector<double>& t, const std::vector<double>& v,
                                    const std::vector<double>& query) {
   std::vector<double> out(query.size(), kNaN);

@@ -8,6 +8,8 @@
 // stamped t + offsetS by the reference. The aligned reference at AHRS time t is ref(t + offsetS).
 #include <vector>
 
+#include "core/common/time_series.h"
+
 namespace magcal::heading {
 
 struct AlignmentOptions {
@@ -31,9 +33,8 @@ struct AlignmentResult {
                                              const std::vector<double>& r,
                                              const AlignmentOptions& options = {});
 
-/// Median of the positive successive differences of a time series (s); 0 when there are none.
-/// Repeated timestamps are skipped, so a duplicated row does not halve the figure.
-[[nodiscard]] double medianInterval(const std::vector<double>& t);
+/// Median sample interval (core/common/time_series.h).
+using magcal::medianInterval;
 
 /// Heading rate (deg/s) of a heading series (deg), by central differences of the unwrapped heading.
 [[nodiscard]] std::vector<double> headingRateDegS(const std::vector<double>& t,
